@@ -1,0 +1,329 @@
+#include "sph/input/parameter_dictionary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+#include <fmt/format.h>
+
+namespace wec::input {
+
+bool Range::contains(double v) const {
+  if (!std::isfinite(v)) return false;
+  if (min_open ? !(v > min) : !(v >= min)) return false;
+  if (max_open ? !(v < max) : !(v <= max)) return false;
+  return true;
+}
+
+std::string Range::describe() const {
+  auto bound = [](double b) {
+    return std::isinf(b) ? std::string(b < 0 ? "-inf" : "inf") : fmt::format("{:g}", b);
+  };
+  return fmt::format("{}{}, {}{}", min_open || std::isinf(min) ? "(" : "[", bound(min), bound(max),
+                     max_open || std::isinf(max) ? ")" : "]");
+}
+
+// ---- Dictionary ----
+
+std::shared_ptr<Dictionary> Dictionary::from_string(const std::string& text,
+                                                    const std::string& name) {
+  std::shared_ptr<Dictionary> d(new Dictionary());
+  d->name_ = name;
+  d->text_ = text;
+  try {
+    d->root_ = toml::parse(d->text_, name);
+  } catch (const toml::parse_error& e) {
+    const auto& b = e.source().begin;
+    throw InputError(fmt::format("{}:{}:{}: {}", name, b.line, b.column, e.description()));
+  }
+  return d;
+}
+
+std::shared_ptr<Dictionary> Dictionary::from_file(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(fmt::format("{}: cannot open file", file));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return from_string(ss.str(), file);
+}
+
+void Dictionary::set(const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError(fmt::format("--set '{}': expected KEY=VALUE", assignment));
+  const std::string key = assignment.substr(0, eq);
+  std::string value = assignment.substr(eq + 1);
+  const std::string origin = fmt::format("--set {}", key);
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value, origin);
+  } catch (const toml::parse_error&) {
+    // A bare word is taken as a string, so --set fluid.name=water works without quotes.
+    toml::table t;
+    t.insert("v", value);
+    parsed = std::move(t);
+  }
+  // Walk to the parent table of the last key part.
+  toml::table* table = &root_;
+  std::string walked;
+  std::size_t start = 0;
+  while (true) {
+    const auto dot = key.find('.', start);
+    const std::string part =
+        key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (part.empty()) throw InputError(fmt::format("{}: malformed key", origin));
+    if (dot == std::string::npos) {
+      table->insert_or_assign(part, std::move(*parsed.get("v")));
+      break;
+    }
+    walked += (walked.empty() ? "" : ".") + part;
+    toml::node* next = table->get(part);
+    if (!next || !next->is_table())
+      throw InputError(fmt::format("{}: there is no table '{}' in {}", origin, walked, name_));
+    table = next->as_table();
+    start = dot + 1;
+  }
+  overrides_.push_back(assignment);
+}
+
+Section Dictionary::root() {
+  return Section(shared_from_this(), &root_, "");
+}
+
+std::string Dictionary::location(const toml::node* n) const {
+  if (!n) return name_;
+  const auto& src = n->source();
+  const std::string file = src.path ? std::string(*src.path) : name_;
+  if (src.begin.line == 0) return file;
+  return fmt::format("{}:{}:{}", file, src.begin.line, src.begin.column);
+}
+
+bool Dictionary::used(const toml::node* n) const {
+  return std::find(used_.begin(), used_.end(), n) != used_.end();
+}
+
+namespace {
+struct Unused {
+  const toml::node* node = nullptr;
+  std::string key;
+  toml::source_region where;  // of the key itself, so the message points at the name
+};
+
+void find_unused(const toml::table& t, const std::string& prefix,
+                 const std::function<bool(const toml::node*)>& used, Unused& first) {
+  for (const auto& [k, v] : t) {
+    const std::string key =
+        prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    if (!used(&v)) {
+      const auto line = k.source().begin.line;
+      if (!first.node || (line != 0 && line < first.where.begin.line))
+        first = {&v, key, k.source()};
+      continue;
+    }
+    if (const auto* sub = v.as_table()) find_unused(*sub, key, used, first);
+    if (const auto* arr = v.as_array()) {
+      for (std::size_t i = 0; i < arr->size(); ++i)
+        if (const auto* st = arr->get(i)->as_table())
+          find_unused(*st, fmt::format("{}[{}]", key, i), used, first);
+    }
+  }
+}
+}  // namespace
+
+void Dictionary::check_all_used() const {
+  Unused first;
+  find_unused(
+      root_, "", [this](const toml::node* n) { return used(n); }, first);
+  if (first.node)
+    throw InputError(fmt::format("{}:{}:{}: key '{}': unknown key (not used by this input)",
+                                 first.where.path ? std::string(*first.where.path) : name_,
+                                 first.where.begin.line, first.where.begin.column, first.key));
+}
+
+std::string Dictionary::text() const {
+  std::string t = text_;
+  for (const auto& o : overrides_) t += "\n# --set " + o;
+  return t;
+}
+
+// ---- Section ----
+
+std::string Section::path(const std::string& key) const {
+  if (key.empty()) return path_;
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+std::string Section::where(const std::string& key) const {
+  if (!key.empty())
+    if (const toml::node* n = table_->get(key)) return owner_->location(n);
+  return owner_->location(table_);
+}
+
+void Section::fail(const std::string& key, const std::string& message) const {
+  throw InputError(fmt::format("{}: key '{}': {}", where(key), path(key), message));
+}
+
+bool Section::has(const std::string& key) const {
+  return table_->contains(key);
+}
+
+std::vector<std::string> Section::keys() const {
+  std::vector<std::string> out;
+  for (const auto& [k, v] : *table_) out.emplace_back(k.str());
+  return out;
+}
+
+const toml::node* Section::node(const std::string& key) const {
+  const toml::node* n = table_->get(key);
+  if (n) owner_->mark(n);
+  return n;
+}
+
+const toml::node* Section::required(const std::string& key) const {
+  const toml::node* n = node(key);
+  if (!n) fail(key, "missing required key");
+  return n;
+}
+
+double Section::check(const std::string& key, double v, Range range) const {
+  if (!range.contains(v))
+    fail(key, fmt::format("value {:g} is outside the allowed range {}", v, range.describe()));
+  return v;
+}
+
+namespace {
+std::optional<double> as_number(const toml::node* n) {
+  if (auto i = n->value_exact<int64_t>()) return static_cast<double>(*i);
+  if (auto f = n->value_exact<double>()) return *f;
+  return std::nullopt;
+}
+const char* type_name(const toml::node* n) {
+  switch (n->type()) {
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a number";
+    case toml::node_type::boolean:
+      return "a boolean";
+    default:
+      return "a date/time";
+  }
+}
+}  // namespace
+
+double Section::number(const std::string& key, Range range) const {
+  const toml::node* n = required(key);
+  auto v = as_number(n);
+  if (!v) fail(key, fmt::format("expected a number, got {}", type_name(n)));
+  return check(key, *v, range);
+}
+
+double Section::number(const std::string& key, double fallback, Range range) const {
+  if (!has(key)) return fallback;
+  return number(key, range);
+}
+
+long long Section::integer(const std::string& key, Range range) const {
+  const toml::node* n = required(key);
+  auto v = n->value_exact<int64_t>();
+  if (!v) fail(key, fmt::format("expected an integer, got {}", type_name(n)));
+  check(key, static_cast<double>(*v), range);
+  return *v;
+}
+
+long long Section::integer(const std::string& key, long long fallback, Range range) const {
+  if (!has(key)) return fallback;
+  return integer(key, range);
+}
+
+bool Section::boolean(const std::string& key, bool fallback) const {
+  if (!has(key)) return fallback;
+  const toml::node* n = required(key);
+  auto v = n->value_exact<bool>();
+  if (!v) fail(key, fmt::format("expected true or false, got {}", type_name(n)));
+  return *v;
+}
+
+std::string Section::string(const std::string& key) const {
+  const toml::node* n = required(key);
+  auto v = n->value_exact<std::string>();
+  if (!v) fail(key, fmt::format("expected a string, got {}", type_name(n)));
+  return *v;
+}
+
+std::string Section::string(const std::string& key, const std::string& fallback) const {
+  if (!has(key)) return fallback;
+  return string(key);
+}
+
+std::string Section::choice(const std::string& key, const std::vector<std::string>& choices,
+                            const std::string& fallback) const {
+  const std::string v = string(key, fallback);
+  if (std::find(choices.begin(), choices.end(), v) == choices.end()) {
+    std::string list;
+    for (const auto& c : choices) list += (list.empty() ? "" : ", ") + ("'" + c + "'");
+    fail(key, fmt::format("'{}' is not one of {}", v, list));
+  }
+  return v;
+}
+
+std::optional<std::vector<double>> Section::numbers_if(const std::string& key, std::size_t size,
+                                                       Range range) const {
+  if (!has(key)) return std::nullopt;
+  return numbers(key, size, range);
+}
+
+std::vector<double> Section::numbers(const std::string& key, std::size_t size, Range range) const {
+  const toml::node* n = required(key);
+  const toml::array* arr = n->as_array();
+  if (!arr) fail(key, fmt::format("expected an array of numbers, got {}", type_name(n)));
+  if (size != 0 && arr->size() != size)
+    fail(key, fmt::format("expected {} numbers, got {}", size, arr->size()));
+  std::vector<double> out;
+  for (std::size_t i = 0; i < arr->size(); ++i) {
+    auto v = as_number(arr->get(i));
+    if (!v)
+      fail(key, fmt::format("element {} is {}, expected a number", i, type_name(arr->get(i))));
+    if (!range.contains(*v))
+      fail(key, fmt::format("element {} = {:g} is outside the allowed range {}", i, *v,
+                            range.describe()));
+    out.push_back(*v);
+  }
+  return out;
+}
+
+Section Section::section(const std::string& key) const {
+  const toml::node* n = required(key);
+  if (!n->is_table()) fail(key, fmt::format("expected a table, got {}", type_name(n)));
+  return Section(owner_, n->as_table(), path(key));
+}
+
+std::optional<Section> Section::section_if(const std::string& key) const {
+  if (!has(key)) return std::nullopt;
+  return section(key);
+}
+
+std::vector<Section> Section::sections(const std::string& key) const {
+  std::vector<Section> out;
+  if (!has(key)) return out;
+  const toml::node* n = required(key);
+  const toml::array* arr = n->as_array();
+  if (!arr || !arr->is_array_of_tables())
+    fail(key, fmt::format("expected an array of tables ([[{}]]), got {}", key, type_name(n)));
+  for (std::size_t i = 0; i < arr->size(); ++i) {
+    const toml::node* t = arr->get(i);
+    owner_->mark(t);
+    out.push_back(Section(owner_, t->as_table(), fmt::format("{}[{}]", path(key), i)));
+  }
+  return out;
+}
+
+}  // namespace wec::input

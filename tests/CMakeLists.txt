@@ -1,0 +1,21 @@
+# One test executable per library folder; tests/<lib>/ mirrors <lib>/.
+include(GoogleTest)
+function(wecsph_add_test_dir dir)
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  if(NOT srcs)
+    return()
+  endif()
+  add_executable(test_${dir} ${srcs})
+  target_link_libraries(test_${dir} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main wecsph_warnings)
+  target_compile_definitions(test_${dir} PRIVATE WECSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                                 WECSPH_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
+                                                 WECSPH_WEC_EXE="$<TARGET_FILE:wec>")
+  add_dependencies(test_${dir} wec)
+  gtest_discover_tests(test_${dir} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${dir} TIMEOUT 1500
+                       WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endfunction()
+wecsph_add_test_dir(sph wecsph::sph)
+wecsph_add_test_dir(rom wecsph::rom)
+wecsph_add_test_dir(calibration wecsph::calibration)
+# Long validation runs (convergence, fine resolutions): ctest -L validation.
+wecsph_add_test_dir(validation wecsph::calibration)

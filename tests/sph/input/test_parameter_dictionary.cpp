@@ -1,0 +1,69 @@
+#include "sph/input/parameter_dictionary.hpp"
+
+#include <gtest/gtest.h>
+
+using wec::input::Dictionary;
+using wec::input::InputError;
+using wec::input::Range;
+
+namespace {
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(ParameterDictionary, ReadsTypedValuesAndDefaults) {
+  auto d = Dictionary::from_string("[a]\nx = 2\ny = 0.5\nname = \"w\"\nv = [1, 2.5]\n", "t.toml");
+  auto a = d->root().section("a");
+  EXPECT_EQ(a.number("x"), 2.0);
+  EXPECT_EQ(a.number("y", Range::positive()), 0.5);
+  EXPECT_EQ(a.number("z", 7.0), 7.0);
+  EXPECT_EQ(a.string("name"), "w");
+  EXPECT_EQ(a.numbers("v", 2), (std::vector<double>{1.0, 2.5}));
+  EXPECT_NO_THROW(d->check_all_used());
+}
+
+TEST(ParameterDictionary, UnknownKeyNamesFileLineColumn) {
+  auto d = Dictionary::from_string("[a]\nx = 2\ntypo = 3\n", "t.toml");
+  d->root().section("a").number("x");
+  EXPECT_EQ(error_of([&] { d->check_all_used(); }),
+            "t.toml:3:1: key 'a.typo': unknown key (not used by this input)");
+}
+
+TEST(ParameterDictionary, WrongTypeMissingAndRange) {
+  auto d = Dictionary::from_string("[a]\nx = \"two\"\ndp = -1.0\n", "t.toml");
+  auto a = d->root().section("a");
+  EXPECT_NE(error_of([&] { a.number("x"); }).find("t.toml:2:5: key 'a.x': expected a number"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { a.number("missing"); }).find("key 'a.missing': missing required key"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] {
+              a.number("dp", Range::positive());
+            }).find("outside the allowed range (0, inf)"),
+            std::string::npos);
+}
+
+TEST(ParameterDictionary, SetOverridesAndRecordsProvenance) {
+  auto d = Dictionary::from_string("[bodies.float.pto]\nC = 1.0\n", "t.toml");
+  d->set("bodies.float.pto.C=2e4");
+  EXPECT_EQ(d->root().section("bodies").section("float").section("pto").number("C"), 2e4);
+  EXPECT_NE(d->text().find("# --set bodies.float.pto.C=2e4"), std::string::npos);
+  EXPECT_THROW(d->set("nothere.C=1"), InputError);
+}
+
+TEST(ParameterDictionary, ChoiceAndArrayOfTables) {
+  auto d = Dictionary::from_string("[[g]]\nx = 1\n[[g]]\nx = 2\n[e]\nm = \"b\"\n", "t.toml");
+  auto r = d->root();
+  auto gs = r.sections("g");
+  ASSERT_EQ(gs.size(), 2u);
+  EXPECT_EQ(gs[1].number("x"), 2.0);
+  EXPECT_NE(error_of([&] {
+              r.section("e").choice("m", {"a", "c"}, "a");
+            }).find("'b' is not one of 'a', 'c'"),
+            std::string::npos);
+}

@@ -1,0 +1,11 @@
+#pragma once
+// Each command family registers its CLI11 subcommands here; main() wires them.
+#include <CLI/CLI.hpp>
+
+namespace wec::cli {
+void register_sph_commands(CLI::App& app);  // run (cmd_run.cpp)
+void register_rom_commands(CLI::App& app);  // optimise, sweep, power-matrix (cmd_rom.cpp)
+}  // namespace wec::cli
+
+// Convention for command callbacks: bad input -> print the InputError's one line to stderr and
+// `throw CLI::RuntimeError(2)`; other failures -> message and `throw CLI::RuntimeError(1)`.
