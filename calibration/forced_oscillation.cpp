@@ -1,0 +1,99 @@
+#include "calibration/forced_oscillation.hpp"
+
+#include <cmath>
+#include <complex>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "calibration/calibration_error.hpp"
+
+namespace wec::calibration {
+
+ForcedOscillationResult fit_forced_oscillation(const ForcedOscillationRecord& record,
+                                               const ForcedOscillationModel& model) {
+  const auto& t = record.time;
+  if (record.theta.size() != t.size() || record.moment.size() != t.size() || t.empty())
+    throw CalibrationError(
+        fmt::format("forced oscillation: record sizes differ (time {}, theta {}, moment {})",
+                    t.size(), record.theta.size(), record.moment.size()));
+  if (!(record.omega > 0.0))
+    throw CalibrationError(
+        fmt::format("forced oscillation: omega {} rad/s is not positive", record.omega));
+  if (!model.static_moment)
+    throw CalibrationError("forced oscillation: no static (hydrostatic) moment given");
+  const double period = 2.0 * std::numbers::pi / record.omega;
+  ForcedOscillationResult out;
+  out.omega = record.omega;
+  out.window = whole_periods(period, std::max(record.settle_time, t.front()), t.back());
+  out.periods = static_cast<int>(std::lround(out.window.length() / period));
+
+  // motion: mean and first harmonic of the realised θ
+  const double theta_mean = window_mean(t, record.theta, out.window);
+  const Harmonic theta1 = project_harmonic(t, record.theta, record.omega, 1, out.window);
+  const std::complex<double> Theta = theta1.phasor();
+  out.amplitude = std::abs(Theta);
+  if (!(out.amplitude > 1e-9))
+    throw CalibrationError(fmt::format(
+        "forced oscillation: the motion has no component at omega {} rad/s", record.omega));
+  out.motion_residual = unexplained_fraction(t, record.theta, record.omega, theta_mean,
+                                             std::span(&theta1, 1), out.window);
+  if (out.motion_residual > 0.3)
+    throw CalibrationError(fmt::format(
+        "forced oscillation: the motion is not a sinusoid at omega {} rad/s ({:.0f}% of it is "
+        "in other frequencies)",
+        record.omega, 100 * out.motion_residual));
+
+  // remainder R = I_a θ'' + B θ' (time domain for the static part, which may be nonlinear)
+  std::vector<double> r(t.size());
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const double m_static = model.static_moment(record.theta[i]);
+    r[i] = model.measured == MeasuredMoment::holding ? record.moment[i] + m_static
+                                                     : -(record.moment[i] - m_static);
+  }
+  const Harmonic r1 = project_harmonic(t, r, record.omega, 1, out.window);
+  // body inertia is linear in θ, so its first harmonic is exactly −ω² I Θ: remove it there
+  std::complex<double> R1 = r1.phasor();
+  if (model.measured == MeasuredMoment::holding)
+    R1 += record.omega * record.omega * model.inertia * Theta;
+  const std::complex<double> z = R1 / Theta;  // −ω² I_a + i ω B
+  out.added_inertia = -z.real() / (record.omega * record.omega);
+  out.damping = z.imag() / record.omega;
+
+  // residual of the remainder about its own first harmonic (inertia removed in time domain here)
+  const double w2i = record.omega * record.omega * model.inertia;
+  if (model.measured == MeasuredMoment::holding)
+    for (std::size_t i = 0; i < t.size(); ++i) r[i] += w2i * (record.theta[i] - theta_mean);
+  const double r_mean = window_mean(t, r, out.window);
+  const Harmonic r1_clean = project_harmonic(t, r, record.omega, 1, out.window);
+  out.moment_residual =
+      unexplained_fraction(t, r, record.omega, r_mean, std::span(&r1_clean, 1), out.window);
+  return out;
+}
+
+DampingSplit split_quadratic_damping(std::span<const ForcedOscillationResult> same_omega) {
+  // least squares B_eq = B + c·u with u = (8/3π) ω θa
+  double su = 0, sb = 0, suu = 0, sub = 0;
+  const double n = static_cast<double>(same_omega.size());
+  for (const auto& f : same_omega) {
+    if (std::abs(f.omega - same_omega.front().omega) > 1e-9 * f.omega)
+      throw CalibrationError(fmt::format(
+          "damping split: fits at omega {} and {} rad/s mixed; split one frequency at a time",
+          same_omega.front().omega, f.omega));
+    const double u = 8.0 / (3.0 * std::numbers::pi) * f.omega * f.amplitude;
+    su += u;
+    sb += f.damping;
+    suu += u * u;
+    sub += u * f.damping;
+  }
+  const double det = n * suu - su * su;
+  if (same_omega.size() < 2 || !(det > 1e-12 * suu * n))
+    throw CalibrationError(
+        "damping split: needs forced oscillations at two or more distinct amplitudes");
+  DampingSplit s;
+  s.quadratic = (n * sub - su * sb) / det;
+  s.linear = (sb - s.quadratic * su) / n;
+  return s;
+}
+
+}  // namespace wec::calibration

@@ -1,0 +1,69 @@
+#pragma once
+// Added inertia I_a(ω) and radiation damping B(ω) from a forced (prescribed) pitch oscillation
+// θ(t) = θ0 + θa sin(ωt + φ), by Fourier projection of the hydrodynamic moment that remains after
+// removing body inertia and hydrostatics.
+//
+// Body equation about the hinge:  I θ'' = M_fluid + M_gravity + M_hold, where M_hold is the moment
+// the prescribed motion applies. The radiation part of the fluid moment is M_rad = −I_a θ'' − B θ'
+// (first harmonic), so with M_hs = static fluid + gravity moment at angle θ (ROM convention, +
+// lifts):
+//   holding moment:  R = M_hold − I θ'' + M_hs(θ)      = I_a θ'' + B θ'
+//   fluid moment:    R = −(M_fluid − M_static_fluid(θ)) = I_a θ'' + B θ'
+// With Θ the phasor of θ's first harmonic and R1 that of R:  R1/Θ = −ω² I_a + i ω B.
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "calibration/fourier_projection.hpp"
+
+namespace wec::calibration {
+
+// Which moment the record holds (both about the hinge, N·m, + lifts the float).
+enum class MeasuredMoment {
+  holding,  // the moment that holds the body to its path (needs the body inertia)
+  fluid,    // the fluid's moment on the body (gravity not included)
+};
+
+struct ForcedOscillationRecord {
+  std::span<const double> time;    // s
+  std::span<const double> theta;   // rad, the realised motion
+  std::span<const double> moment;  // N·m
+  double omega = 0.0;              // rad/s, the forcing frequency
+  double settle_time = 0.0;        // s: samples before it are transient and ignored
+};
+
+struct ForcedOscillationModel {
+  MeasuredMoment measured = MeasuredMoment::holding;
+  double inertia = 0.0;  // body inertia about the hinge, kg·m² (used for `holding`)
+  // The static moment at angle θ contained in the measured moment: for `holding`, gravity plus
+  // buoyancy (the ROM's M_hs); for `fluid`, the still-water fluid moment only.
+  std::function<double(double)> static_moment;
+};
+
+struct ForcedOscillationResult {
+  double omega = 0.0;            // rad/s
+  double amplitude = 0.0;        // θa of the realised motion, rad
+  double added_inertia = 0.0;    // I_a(ω), kg·m²
+  double damping = 0.0;          // B(ω), N·m·s/rad (equivalent linear, at this amplitude)
+  double motion_residual = 0.0;  // share of θ's fluctuation not in its first harmonic
+  double moment_residual = 0.0;  // share of R's fluctuation not in its first harmonic
+  int periods = 0;               // whole periods projected
+  TimeWindow window;
+};
+
+// Throws CalibrationError when the record is too short (under one settled period), unresolved,
+// or the motion has no first harmonic.
+ForcedOscillationResult fit_forced_oscillation(const ForcedOscillationRecord& record,
+                                               const ForcedOscillationModel& model);
+
+// Quadratic drag B_q θ'|θ'| has the first-harmonic (Lorentz) equivalent linear damping
+// B + (8/3π) B_q ω θa. From fits at one ω and two or more amplitudes, least squares over
+// (ω θa, B_eq) gives the linear B and B_q. Throws if fewer than two distinct amplitudes.
+struct DampingSplit {
+  double linear = 0.0;     // N·m·s/rad
+  double quadratic = 0.0;  // N·m·s²/rad²
+};
+DampingSplit split_quadratic_damping(std::span<const ForcedOscillationResult> same_omega);
+
+}  // namespace wec::calibration
