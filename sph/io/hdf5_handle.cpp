@@ -185,6 +185,8 @@ std::string read_string_attribute(hid_t obj, const std::string& name, const std:
   }
   if (H5Tis_variable_str(stored) > 0) {
     Handle type = string_type();
+    // HDF5 converts no string between character sets: read in the one it was written in
+    check_status(H5Tset_cset(type, H5Tget_cset(stored)), "HDF5 string type");
     char* text = nullptr;
     check_status(H5Aread(attr, type, &text), where + ": cannot read attribute '" + name + "'");
     std::string value = text ? text : "";

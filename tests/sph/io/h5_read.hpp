@@ -61,8 +61,11 @@ class H5File {
   }
   std::string attr_string(const std::string& obj, const std::string& name) const {
     hid_t a = H5Aopen_by_name(id_, obj.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT);
+    hid_t stored = H5Aget_type(a);
     hid_t t = H5Tcopy(H5T_C_S1);
     H5Tset_size(t, H5T_VARIABLE);
+    H5Tset_cset(t, H5Tget_cset(stored));  // HDF5 converts no string between character sets
+    H5Tclose(stored);
     char* text = nullptr;
     H5Aread(a, t, &text);
     std::string v = text ? text : "";
