@@ -1,0 +1,259 @@
+#include "calibration/calibrate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <numbers>
+#include <set>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "calibration/calibration_error.hpp"
+
+namespace wec::calibration {
+
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+const ObtainedRun& run_named(const std::vector<ObtainedRun>& runs, const std::string& name) {
+  for (const auto& r : runs)
+    if (r.planned->name == name) return r;
+  throw CalibrationError(fmt::format("calibration: run '{}' was not obtained", name));
+}
+
+// The samples of a record at or after t0.
+DecayRecord decay_record(const ObtainedRun& o, const CalibrationPlan& plan) {
+  DecayRecord d;
+  d.name = o.planned->name;
+  const auto& th = o.record.channel(plan.theta_channel);
+  for (std::size_t i = 0; i < th.size(); ++i)
+    if (o.record.time[i] >= o.planned->start) {
+      d.time.push_back(o.record.time[i]);
+      d.theta.push_back(th[i]);
+    }
+  return d;
+}
+
+std::string join(const std::vector<std::string>& parts, const std::string& sep) {
+  std::string out;
+  for (const auto& p : parts) out += (out.empty() ? "" : sep) + p;
+  return out;
+}
+
+}  // namespace
+
+CalibrationResult calibrate(const CalibrationPlan& plan, const std::vector<ObtainedRun>& runs,
+                            const BodyModel& body, const std::string& code_version) {
+  CalibrationResult res;
+  auto problem = [&](std::string s) { res.problems.push_back(std::move(s)); };
+
+  // free decays: B_q for the file, I_a and B at ω_n and the natural period as checks
+  std::vector<DecayRecord> decays;
+  for (const auto& o : runs)
+    if (o.planned->kind == RunKind::free_decay) {
+      decays.push_back(decay_record(o, plan));
+      res.decay_runs.push_back(o.planned->name);
+    }
+  res.decay = fit_free_decay(decays, PitchDecayModel{body.inertia, body.hydrostatic_moment});
+  for (std::size_t i = 0; i < decays.size(); ++i)
+    if (res.decay.residual[i] > plan.max_decay_residual)
+      problem(
+          fmt::format("free decay '{}': residual {:.3g} above calibration.max_decay_residual "
+                      "{:.3g} (the model does not follow the SPH trajectory)",
+                      decays[i].name, res.decay.residual[i], plan.max_decay_residual));
+  if (res.decay.parameters.linear_damping < 0)
+    problem(fmt::format("free decay: negative linear damping B = {:.4g} N·m·s/rad",
+                        res.decay.parameters.linear_damping));
+  if (res.decay.parameters.quadratic_damping < 0)
+    problem(fmt::format("free decay: negative quadratic damping B_q = {:.4g} N·m·s²/rad²",
+                        res.decay.parameters.quadratic_damping));
+  const double bq = std::max(0.0, res.decay.parameters.quadratic_damping);
+
+  // forced oscillations, one fit per run
+  const ForcedOscillationModel forced_model{MeasuredMoment::fluid, body.inertia,
+                                            body.hydrostatic_moment};
+  for (const auto& o : runs) {
+    if (o.planned->kind != RunKind::forced) continue;
+    const auto& th = o.record.channel(plan.theta_channel);
+    const std::vector<double> m = o.record.sum(plan.moment_channels);
+    NamedForcedFit f{o.planned->name, o.planned->period, {}};
+    f.fit = fit_forced_oscillation(
+        {o.record.time, th, m, 2 * pi / o.planned->period, o.planned->settle}, forced_model);
+    if (f.fit.motion_residual > plan.max_motion_residual)
+      problem(
+          fmt::format("forced '{}': motion residual {:.3g} above {:.3g} (not a sinusoid at "
+                      "T = {} s)",
+                      f.run, f.fit.motion_residual, plan.max_motion_residual, f.period));
+    if (f.fit.moment_residual > plan.max_moment_residual)
+      problem(fmt::format("forced '{}': moment residual {:.3g} above {:.3g}", f.run,
+                          f.fit.moment_residual, plan.max_moment_residual));
+    res.forced.push_back(f);
+  }
+
+  // fixed float: excitation against the incident elevation
+  for (const auto& o : runs) {
+    if (o.planned->kind != RunKind::fixed) continue;
+    const ObtainedRun& inc = o.planned->incident.empty() ? o : run_named(runs, o.planned->incident);
+    const std::vector<double> m = o.record.sum(plan.moment_channels);
+    const auto& eta = inc.record.channel(plan.elevation_channel);
+    const double omega = 2 * pi / o.planned->period;
+    const double k = o.planned->gauge_offset != 0.0 ? body.wavenumber(omega) : 0.0;
+    NamedExcitationFit f{o.planned->name, inc.planned->name, o.planned->period, {}};
+    f.fit = fit_excitation({o.record.time, m, inc.record.time, eta, omega, o.planned->settle,
+                            o.planned->end, o.planned->gauge_offset, k});
+    if (f.fit.moment_residual > plan.max_moment_residual)
+      problem(fmt::format("fixed '{}': moment residual {:.3g} above {:.3g}", f.run,
+                          f.fit.moment_residual, plan.max_moment_residual));
+    if (f.fit.elevation_residual > plan.max_moment_residual)
+      problem(fmt::format("fixed '{}': elevation residual {:.3g} of '{}' above {:.3g}", f.run,
+                          f.fit.elevation_residual, f.incident, plan.max_moment_residual));
+    res.excitation.push_back(f);
+  }
+
+  // the table over ω (ascending), one row per period
+  std::set<double> periods;
+  for (const auto& f : res.forced) periods.insert(f.period);
+  auto& t = res.table;
+  for (auto it = periods.rbegin(); it != periods.rend(); ++it) {
+    const double T = *it, omega = 2 * pi / T;
+    double ia = 0, b = 0;
+    int n = 0;
+    std::vector<ForcedOscillationResult> at_t;
+    for (const auto& f : res.forced)
+      if (f.period == T) {
+        ia += f.fit.added_inertia;
+        b += f.fit.damping - 8.0 / (3.0 * pi) * bq * f.fit.omega * f.fit.amplitude;
+        ++n;
+        at_t.push_back(f.fit);
+      }
+    ia /= n;
+    b /= n;
+    try {
+      res.split.push_back(split_quadratic_damping(at_t));
+    } catch (const CalibrationError&) {
+      res.split.push_back({std::nan(""), std::nan("")});
+    }
+    std::complex<double> x = 0.0;
+    int nx = 0;
+    for (const auto& e : res.excitation)
+      if (e.period == T) {
+        x += std::polar(e.fit.amplitude, e.fit.phase);
+        ++nx;
+      }
+    if (nx == 0) throw CalibrationError(fmt::format("calibration: no fixed run at T = {} s", T));
+    x /= static_cast<double>(nx);
+    if (b < 0)
+      problem(fmt::format("negative radiation damping B = {:.4g} N·m·s/rad at T = {} s", b, T));
+    if (ia < 0)
+      res.warnings.push_back(
+          fmt::format("negative added inertia I_a = {:.4g} kg·m² at T = {} s", ia, T));
+    t.omega.push_back(omega);
+    t.added_inertia.push_back(ia);
+    t.radiation_damping.push_back(b);
+    t.excitation_amplitude.push_back(std::abs(x));
+    t.excitation_phase.push_back(std::arg(x));
+  }
+  if (t.omega.size() < 2)
+    problem(fmt::format("only {} period(s): a device file needs a table over 2 or more",
+                        t.omega.size()));
+  t.added_inertia_inf = t.added_inertia.empty() ? 0.0 : t.added_inertia.back();
+  if (t.added_inertia_inf < 0)
+    problem(
+        fmt::format("added inertia at the highest frequency {:.4g} kg·m² is negative, so no "
+                    "I_inf can be taken from it",
+                    t.added_inertia_inf));
+  t.quadratic_damping = bq;
+
+  // provenance: every run, its resolution and code version, and every fit's residual
+  std::vector<std::string> run_lines;
+  for (const auto& o : runs)
+    run_lines.push_back(fmt::format("{} ({}, scene {}, dp {} m, dim {}, wec {}, {})",
+                                    o.planned->name, to_string(o.planned->kind), o.planned->scene,
+                                    o.record.dp, o.record.dim, o.record.version,
+                                    o.reused ? "reused" : "run for this calibration"));
+  auto& p = res.provenance;
+  p["runs"] = join(run_lines, "; ");
+  p["calibration_code_version"] = code_version;
+  p["generated_by"] = fmt::format("wec calibrate {}", plan.file);
+  std::vector<std::string> decay_lines;
+  for (std::size_t i = 0; i < decays.size(); ++i)
+    decay_lines.push_back(fmt::format("{} residual {:.3g}", decays[i].name, res.decay.residual[i]));
+  p["quadratic_damping"] = fmt::format(
+      "SPH free decay, whole-trajectory least squares ({}) of (I + I_a) θ'' = M_hs(θ) − B θ' − "
+      "B_q θ'|θ'| with the ROM's hydrostatics: B_q = {:.6g}, and at the natural frequency "
+      "I_a = {:.6g} kg·m², B = {:.6g} N·m·s/rad, natural period {:.4f} s, damping ratio {:.4f}; "
+      "runs: {}",
+      res.decay.algorithm, res.decay.parameters.quadratic_damping,
+      res.decay.parameters.added_inertia, res.decay.parameters.linear_damping,
+      res.decay.natural_period, res.decay.damping_ratio, join(decay_lines, ", "));
+  std::vector<std::string> forced_lines;
+  for (const auto& f : res.forced)
+    forced_lines.push_back(fmt::format(
+        "{} (T {} s, θa {:.4f} rad, I_a {:.5g}, B_eq {:.5g}, moment residual {:.3g}, motion "
+        "residual {:.3g})",
+        f.run, f.period, f.fit.amplitude, f.fit.added_inertia, f.fit.damping, f.fit.moment_residual,
+        f.fit.motion_residual));
+  p["added_inertia"] = fmt::format(
+      "SPH forced oscillation, Fourier projection of the fluid + gravity moment less the ROM's "
+      "hydrostatics: I_a(ω) = −Re(R1/Θ)/ω², mean over the amplitudes; added_inertia_inf is the "
+      "value at the highest tabulated ω (an approximation: no higher frequency was run); runs: {}",
+      join(forced_lines, "; "));
+  p["radiation_damping"] = fmt::format(
+      "SPH forced oscillation as for added_inertia: B(ω) = Im(R1/Θ)/ω less the Lorentz-equivalent "
+      "quadratic damping (8/3π) B_q ω θa with the free-decay B_q, mean over the amplitudes; "
+      "runs as listed under added_inertia");
+  std::vector<std::string> exc_lines;
+  for (const auto& e : res.excitation)
+    exc_lines.push_back(fmt::format(
+        "{} (T {} s, incident elevation from '{}', a {:.4g} m, |X| {:.5g}, phase {:.4f}, moment "
+        "residual {:.3g}, elevation residual {:.3g}, |M2|/|M1| {:.3g})",
+        e.run, e.period, e.incident, e.fit.wave_amplitude, e.fit.amplitude, e.fit.phase,
+        e.fit.moment_residual, e.fit.elevation_residual, e.fit.second_harmonic_ratio));
+  p["excitation"] = fmt::format(
+      "SPH fixed float in regular waves: X = M1/η1, first harmonics of the fluid + gravity moment "
+      "and of the incident elevation at the float; runs: {}",
+      join(exc_lines, "; "));
+  if (!res.problems.empty()) p["problems"] = join(res.problems, "; ");
+  if (!res.warnings.empty()) p["warnings"] = join(res.warnings, "; ");
+  return res;
+}
+
+std::string calibration_summary(const CalibrationResult& r) {
+  std::ostringstream s;
+  const auto& d = r.decay;
+  s << fmt::format(
+      "free decay ({} runs): natural period {:.4f} s, I_a(ω_n) {:.5g} kg·m², "
+      "B(ω_n) {:.5g} N·m·s/rad, B_q {:.5g} N·m·s²/rad², ζ {:.4f}, {} evaluations\n",
+      r.decay_runs.size(), d.natural_period, d.parameters.added_inertia,
+      d.parameters.linear_damping, d.parameters.quadratic_damping, d.damping_ratio, d.evaluations);
+  for (std::size_t i = 0; i < r.decay_runs.size(); ++i)
+    s << fmt::format("  {:<24} residual {:.3g}\n", r.decay_runs[i], d.residual[i]);
+  s << "forced oscillation:\n";
+  for (const auto& f : r.forced)
+    s << fmt::format(
+        "  {:<24} T {:6.3f} s  θa {:.4f} rad  I_a {:10.5g}  B_eq {:10.5g}  "
+        "residuals moment {:.3g} motion {:.3g}\n",
+        f.run, f.period, f.fit.amplitude, f.fit.added_inertia, f.fit.damping, f.fit.moment_residual,
+        f.fit.motion_residual);
+  s << "fixed float:\n";
+  for (const auto& e : r.excitation)
+    s << fmt::format(
+        "  {:<24} T {:6.3f} s  a {:.4g} m  |X| {:10.5g}  phase {:7.4f}  residuals "
+        "moment {:.3g} elevation {:.3g}\n",
+        e.run, e.period, e.fit.wave_amplitude, e.fit.amplitude, e.fit.phase, e.fit.moment_residual,
+        e.fit.elevation_residual);
+  s << "table:\n  omega      I_a         B          |X|        phase    (B, B_q from amplitudes)\n";
+  const auto& t = r.table;
+  for (std::size_t i = 0; i < t.omega.size(); ++i)
+    s << fmt::format("  {:<9.4f}  {:<10.5g}  {:<10.5g} {:<10.5g} {:<8.4f} ({:.4g}, {:.4g})\n",
+                     t.omega[i], t.added_inertia[i], t.radiation_damping[i],
+                     t.excitation_amplitude[i], t.excitation_phase[i], r.split[i].linear,
+                     r.split[i].quadratic);
+  for (const auto& w : r.warnings) s << "warning: " << w << "\n";
+  for (const auto& p : r.problems) s << "POOR FIT: " << p << "\n";
+  return s.str();
+}
+
+}  // namespace wec::calibration

@@ -1,0 +1,59 @@
+#pragma once
+// The calibration itself: from the runs of a plan to the [hydrodynamics] table of a device file,
+// with every fit's residual, a list of problems (poor fits, negative damping) and the provenance.
+//   free decays      -> B_q (and I_a, B at the natural frequency, the natural period: checks)
+//   forced at (T, θa) -> I_a(ω) (mean over amplitudes), B(ω) = B_eq − (8/3π) B_q ω θa (mean)
+//   fixed float at T -> X(ω), against the incident elevation (own gauge or an empty-tank run)
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "calibration/calibration_plan.hpp"
+#include "calibration/device_file_writer.hpp"
+#include "calibration/excitation_fit.hpp"
+#include "calibration/forced_oscillation.hpp"
+#include "calibration/free_decay_fit.hpp"
+#include "calibration/run_store.hpp"
+
+namespace wec::calibration {
+
+// What the calibration needs of the device (from the starting device file and the ROM).
+struct BodyModel {
+  double inertia = 0.0;                              // body inertia about the hinge, kg·m²
+  std::function<double(double)> hydrostatic_moment;  // M_hs(θ): gravity + buoyancy, N·m
+  std::function<double(double)> wavenumber;          // k(ω) at the water depth, rad/m
+};
+
+struct NamedForcedFit {
+  std::string run;
+  double period = 0.0;
+  ForcedOscillationResult fit;
+};
+struct NamedExcitationFit {
+  std::string run, incident;  // incident: the run whose elevation was used
+  double period = 0.0;
+  ExcitationResult fit;
+};
+
+struct CalibrationResult {
+  FreeDecayFit decay;
+  std::vector<std::string> decay_runs;
+  std::vector<NamedForcedFit> forced;
+  std::vector<NamedExcitationFit> excitation;
+  std::vector<DampingSplit> split;  // per table row, from the amplitudes (a consistency check)
+  HydrodynamicTable table;
+  std::vector<std::string> problems;  // one line each; empty when every fit is acceptable
+  std::vector<std::string> warnings;  // unusual but not disqualifying (e.g. I_a < 0)
+  std::map<std::string, std::string> provenance;
+};
+
+// Runs every fit. Throws CalibrationError only when a fit cannot be made at all (a channel
+// missing, a record too short); poor but usable fits go into `problems`.
+CalibrationResult calibrate(const CalibrationPlan& plan, const std::vector<ObtainedRun>& runs,
+                            const BodyModel& body, const std::string& code_version);
+
+// A human-readable table of every fit and the problems, for the terminal.
+std::string calibration_summary(const CalibrationResult& result);
+
+}  // namespace wec::calibration

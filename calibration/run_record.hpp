@@ -1,0 +1,29 @@
+#pragma once
+// One SPH run as the calibration reads it: the root attributes and the /series of DIR/run.h5
+// (output contract, docs/OUTPUT.md). Snapshots are not read.
+#include <map>
+#include <string>
+#include <vector>
+
+namespace wec::calibration {
+
+struct RunRecord {
+  std::string file;  // path of run.h5
+  std::string scene, version;
+  int dim = 0;
+  double dp = 0, h = 0, c0 = 0, rho0 = 0;
+  std::vector<double> time;                           // /series/time, s
+  std::map<std::string, std::vector<double>> series;  // every other /series dataset
+  std::map<std::string, std::string> units;           // their `units` attributes
+
+  // A channel by name; throws CalibrationError listing the channels the run has.
+  const std::vector<double>& channel(const std::string& name) const;
+  // The sum of several channels (e.g. fluid + gravity moment).
+  std::vector<double> sum(const std::vector<std::string>& names) const;
+};
+
+// Reads DIR/run.h5 (or the file itself when `path` ends in .h5). Throws CalibrationError when
+// the file is absent, unreadable or breaks the contract (series of different lengths).
+RunRecord read_run_record(const std::string& path);
+
+}  // namespace wec::calibration

@@ -1,0 +1,39 @@
+#pragma once
+// Finds or makes the SPH runs of a plan: <runs>/<name>/run.h5 is reused when its scene is the
+// plan's scene file and its code version and resolution match; a missing run is made by the
+// launcher (`wec run SCENE --out DIR` from the CLI). A run whose scene, version or resolution
+// does not match is an error: the calibration never mixes runs silently.
+#include <functional>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "calibration/calibration_plan.hpp"
+#include "calibration/run_record.hpp"
+
+namespace wec::calibration {
+
+// Runs the SPH solver on `scene` with output folder `out_dir` (blocking); throws on failure.
+using RunLauncher = std::function<void(const std::string& scene, const std::string& out_dir)>;
+
+struct ObtainedRun {
+  const PlannedRun* planned = nullptr;
+  std::string directory;
+  bool reused = false;  // found on disk (else made now)
+  RunRecord record;
+};
+
+// Scenes match when the texts are equal, or when both parse as TOML to equal tables (comments
+// and layout may differ) and the stored text carries no `--set` overrides.
+bool same_scene(const std::string& stored, const std::string& file_text);
+
+// Code versions match when equal, or (same_commit false) when the release parts before the
+// first space are equal ("0.1.0 (commit abc)" vs "0.1.0 (commit def)").
+bool same_version(const std::string& stored, const std::string& current, bool same_commit);
+
+// Every run of the plan, in plan order. `launcher` may be empty: then a missing run is an error.
+// Throws CalibrationError naming the run and what to do.
+std::vector<ObtainedRun> obtain_runs(const CalibrationPlan& plan, const RunLauncher& launcher,
+                                     const std::string& code_version, std::ostream& log);
+
+}  // namespace wec::calibration

@@ -1,0 +1,146 @@
+#pragma once
+// A complete synthetic calibration on disk: scene files, a starting device file, a plan and the
+// run.h5 of every run (written through the SPH's own RunWriter), generated from known
+// hydrodynamic coefficients, so the whole plan -> runs -> fits -> device file path can be tested
+// without running SPH.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "calibration/pitch_decay_model.hpp"
+#include "sph/io/run_writer.hpp"
+
+namespace wec::calibration::synthetic {
+
+constexpr double pi = std::numbers::pi;
+
+struct Truth {
+  double inertia = 300.0;
+  double theta_eq = 0.02;
+  double hs(double th) const {
+    const double d = th - theta_eq;
+    return -5000.0 * d - 3000.0 * d * d * d;
+  }
+  double added(double w) const { return 150.0 + 20.0 * std::cos(w); }
+  double damping(double w) const { return 100.0 + 30.0 * w; }
+  double quadratic = 400.0;
+  double decay_added = 160.0, decay_damping = 190.0;  // at the natural frequency
+  double x_amp(double w) const { return 3000.0 * w; }
+  double x_phase(double w) const { return -0.5 * w; }
+  std::vector<double> periods{1.2, 1.5, 1.9, 2.5, 3.5};
+  std::vector<double> amplitudes{0.05, 0.12};
+  std::vector<double> releases{0.06, 0.15};
+  std::string version = "0.1.0 (commit synthetic)";
+  double dp = 0.02;
+};
+
+inline void write_file(const std::string& path, const std::string& text) {
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+  std::ofstream(path) << text;
+}
+
+inline std::string scene_text(const std::string& name) {
+  return "# synthetic scene\n[case]\nname = \"" + name + "\"\n";
+}
+
+// One run.h5 under dir/runs/name with the given channels, rows from `row(t)`.
+inline void write_run(const std::string& dir, const std::string& name, const Truth& truth,
+                      const std::vector<std::string>& channels, double end, double dt,
+                      const std::function<std::vector<double>(double)>& row) {
+  std::vector<wec::sph::io::Channel> ch;
+  for (const auto& c : channels) ch.push_back({c, c.find("eta") != std::string::npos ? "m" : "-"});
+  auto w = wec::sph::io::RunWriter::create(
+      dir + "/runs/" + name, {scene_text(name), truth.version, 2, truth.dp, 0.034, 50, 1000}, ch);
+  for (int i = 0; i * dt <= end + 1e-12; ++i) {
+    const double t = i * dt;
+    w.append(t, row(t));
+  }
+  w.flush();
+}
+
+// Writes scenes, device file, plan (at dir/plan.toml) and every run of `truth`.
+inline void write_synthetic_calibration(const std::string& dir, const Truth& truth,
+                                        bool write_runs = true) {
+  std::string plan =
+      "[calibration]\ndevice = \"device.toml\"\noutput = \"out/device.sph.toml\"\nruns = "
+      "\"runs\"\n\n[sph]\ndp = 0.02\n\n";
+  write_file(dir + "/device.toml",
+             "[device]\nshape = \"cylinder-section-2d\"\nradius = 0.5\n\n[water]\ndepth = 3.0\n\n"
+             "[hydrodynamics]\nomega = [1.0, 2.0]\n\n[provenance]\ngeometry = \"synthetic\"\n"
+             "added_inertia = \"to be replaced\"\n");
+  auto add_run = [&](const std::string& kind, const std::string& name, const std::string& extra) {
+    write_file(dir + "/scenes/" + name + ".toml", scene_text(name));
+    plan += "[[" + kind + "]]\nname = \"" + name + "\"\nscene = \"scenes/" + name + ".toml\"\n" +
+            extra + "\n";
+  };
+  // free decays
+  for (double rel : truth.releases) {
+    const std::string name = "decay_" + std::to_string(static_cast<int>(rel * 1000));
+    add_run("free_decay", name, "start = 0.5\n");
+    if (!write_runs) continue;
+    std::vector<double> t;
+    for (int i = 0; i <= 1000; ++i) t.push_back(0.01 * i);
+    const PitchDecayModel body{truth.inertia, [truth](double th) { return truth.hs(th); }};
+    // at rest at θ_eq + rel until 0.5 s, released then
+    std::vector<double> tr(t.begin() + 50, t.end());
+    const auto th =
+        simulate_pitch_decay(body, {truth.decay_added, truth.decay_damping, truth.quadratic},
+                             truth.theta_eq + rel, 0.0, tr, 1e-4);
+    write_run(dir, name, truth, {"float.theta"}, 10.0, 0.01, [&](double time) {
+      const auto i = static_cast<std::size_t>(std::lround(time / 0.01));
+      return std::vector<double>{i < 50 ? truth.theta_eq + rel : th[i - 50]};
+    });
+  }
+  // forced oscillations and fixed float at each period
+  for (double T : truth.periods) {
+    const double w = 2 * pi / T;
+    for (double a : truth.amplitudes) {
+      const std::string name = "forced_T" + std::to_string(static_cast<int>(T * 100)) + "_a" +
+                               std::to_string(static_cast<int>(a * 1000));
+      add_run("forced", name, "period = " + std::to_string(T) + "\nsettle = 0.0\n");
+      if (!write_runs) continue;
+      write_run(dir, name, truth, {"float.theta", "float.moment_fluid", "float.moment_gravity"},
+                10 * T, T / 100, [&](double t) {
+                  const double th = truth.theta_eq + a * std::sin(w * t);
+                  const double v = a * w * std::cos(w * t), acc = -a * w * w * std::sin(w * t);
+                  const double total = truth.hs(th) - truth.added(w) * acc - truth.damping(w) * v -
+                                       truth.quadratic * v * std::abs(v);
+                  const double gravity = -2000.0 * std::cos(th);
+                  return std::vector<double>{th, total - gravity, gravity};
+                });
+    }
+    const std::string fixed = "fixed_T" + std::to_string(static_cast<int>(T * 100));
+    const bool via_empty = T == truth.periods[3];  // one period takes η from an empty tank
+    if (via_empty) add_run("empty_tank", "empty_" + fixed, "period = " + std::to_string(T) + "\n");
+    add_run("fixed", fixed,
+            "period = " + std::to_string(T) + "\nsettle = 2.0\n" +
+                (via_empty ? "incident = \"empty_" + fixed + "\"\n" : std::string()));
+    if (!write_runs) continue;
+    const double amp = 0.05;
+    auto eta = [&](double t) { return amp * std::cos(w * t + 0.2); };
+    auto moment = [&](double t) {
+      return -1800.0 + truth.x_amp(w) * amp * std::cos(w * t + 0.2 + truth.x_phase(w));
+    };
+    if (via_empty) {
+      write_run(dir, "empty_" + fixed, truth, {"gauge_float.eta"}, 12 * T, T / 80,
+                [&](double t) { return std::vector<double>{eta(t)}; });
+      write_run(dir, fixed, truth, {"float.moment_fluid", "float.moment_gravity"}, 12 * T, T / 90,
+                [&](double t) {
+                  return std::vector<double>{moment(t) + 2000.0, -2000.0};
+                });
+    } else {
+      write_run(dir, fixed, truth,
+                {"float.moment_fluid", "float.moment_gravity", "gauge_float.eta"}, 12 * T, T / 100,
+                [&](double t) {
+                  return std::vector<double>{moment(t) + 2000.0, -2000.0, eta(t)};
+                });
+    }
+  }
+  write_file(dir + "/plan.toml", plan);
+}
+
+}  // namespace wec::calibration::synthetic

@@ -1,0 +1,225 @@
+#include "calibration/calibrate.hpp"
+
+#include <filesystem>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <toml++/toml.h>
+
+#include "calibration/calibration_error.hpp"
+#include "tests/calibration/synthetic_noise.hpp"
+#include "tests/calibration/synthetic_plan.hpp"
+#include "tests/sph/io/temp_dir.hpp"
+
+using namespace wec::calibration;
+using wec::sph::io::testing::TempDir;
+
+namespace {
+
+BodyModel body_of(const synthetic::Truth& t) {
+  return {t.inertia, [t](double th) { return t.hs(th); }, [](double w) { return w * w / 9.81; }};
+}
+
+std::string message_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "(no exception)";
+}
+
+}  // namespace
+
+TEST(Calibrate, SyntheticPlanRecoversTheTableAndWritesProvenance) {
+  TempDir dir("calibrate_full");
+  const synthetic::Truth truth;
+  synthetic::write_synthetic_calibration(dir.str(), truth);
+  const CalibrationPlan plan = read_calibration_plan(dir.file("plan.toml"));
+  ASSERT_EQ(plan.runs.size(), 2u + 5u * 2u + 5u + 1u);
+  std::ostringstream log;
+  const auto runs = obtain_runs(plan, {}, truth.version, log);
+  for (const auto& r : runs) EXPECT_TRUE(r.reused);
+  const CalibrationResult res = calibrate(plan, runs, body_of(truth), "0.1.0 (commit test)");
+  EXPECT_TRUE(res.problems.empty()) << calibration_summary(res);
+
+  // free decay: the constants at ω_n and B_q
+  EXPECT_NEAR(res.decay.parameters.added_inertia, truth.decay_added, 0.01 * truth.decay_added);
+  EXPECT_NEAR(res.decay.parameters.linear_damping, truth.decay_damping, 0.01 * truth.decay_damping);
+  EXPECT_NEAR(res.decay.parameters.quadratic_damping, truth.quadratic, 0.01 * truth.quadratic);
+  // the table, ascending in ω
+  const auto& t = res.table;
+  ASSERT_EQ(t.omega.size(), 5u);
+  for (std::size_t i = 0; i < t.omega.size(); ++i) {
+    const double w = t.omega[i];
+    if (i > 0) {
+      EXPECT_GT(w, t.omega[i - 1]);
+    }
+    EXPECT_NEAR(t.added_inertia[i], truth.added(w), 0.01 * truth.added(w)) << "omega " << w;
+    EXPECT_NEAR(t.radiation_damping[i], truth.damping(w), 0.01 * truth.damping(w)) << w;
+    EXPECT_NEAR(t.excitation_amplitude[i], truth.x_amp(w), 0.01 * truth.x_amp(w)) << w;
+    EXPECT_NEAR(t.excitation_phase[i], truth.x_phase(w), 0.01) << w;
+    // the amplitude split agrees with the free-decay B_q
+    EXPECT_NEAR(res.split[i].quadratic, truth.quadratic, 0.02 * truth.quadratic) << w;
+  }
+  EXPECT_NEAR(t.quadratic_damping, truth.quadratic, 0.01 * truth.quadratic);
+  EXPECT_DOUBLE_EQ(t.added_inertia_inf, t.added_inertia.back());
+
+  // the device file: starting tables kept, hydrodynamics replaced, provenance lists every run
+  std::ifstream in(dir.file("device.toml"));
+  const std::string base((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string text = device_file_text(base, t, res.provenance, {"test header"});
+  const toml::table out = toml::parse(text);
+  EXPECT_EQ(out["device"]["radius"].value_or(0.0), 0.5);
+  EXPECT_EQ(out["water"]["depth"].value_or(0.0), 3.0);
+  EXPECT_EQ(out["hydrodynamics"]["omega"].as_array()->size(), 5u);
+  EXPECT_EQ(out["provenance"]["geometry"].value_or(std::string()), "synthetic");
+  const std::string runs_line = out["provenance"]["runs"].value_or(std::string());
+  for (const auto& r : plan.runs) EXPECT_NE(runs_line.find(r.name), std::string::npos) << r.name;
+  EXPECT_NE(runs_line.find("dp 0.02 m"), std::string::npos);
+  EXPECT_NE(out["provenance"]["quadratic_damping"].value_or(std::string()).find("residual"),
+            std::string::npos);
+  EXPECT_EQ(out["provenance"]["added_inertia"].value_or(std::string()).find("to be replaced"),
+            std::string::npos);
+  EXPECT_FALSE(out["provenance"]["problems"]);
+}
+
+TEST(Calibrate, MismatchedOrMissingRunsAreClearErrors) {
+  TempDir dir("calibrate_mismatch");
+  synthetic::Truth truth;
+  synthetic::write_synthetic_calibration(dir.str(), truth);
+  const CalibrationPlan plan = read_calibration_plan(dir.file("plan.toml"));
+  std::ostringstream log;
+  // another commit of the same release is reused unless the plan insists
+  EXPECT_NO_THROW(obtain_runs(plan, {}, "0.1.0 (commit other)", log));
+  CalibrationPlan strict = plan;
+  strict.same_commit = true;
+  EXPECT_NE(message_of([&] {
+              obtain_runs(strict, {}, "0.1.0 (commit other)", log);
+            }).find("was made by wec '0.1.0 (commit synthetic)'"),
+            std::string::npos);
+  EXPECT_NE(
+      message_of([&] { obtain_runs(plan, {}, "0.2.0 (commit x)", log); }).find("cannot be reused"),
+      std::string::npos);
+  // another resolution
+  CalibrationPlan finer = plan;
+  finer.dp = 0.01;
+  EXPECT_NE(message_of([&] {
+              obtain_runs(finer, {}, truth.version, log);
+            }).find("dp = 0.02 m, the plan asks for 0.01 m"),
+            std::string::npos);
+  // a scene edited after its run was made
+  synthetic::write_file(dir.file("scenes/decay_60.toml"), "[case]\nname = \"changed\"\n");
+  const std::string scene_error = message_of([&] { obtain_runs(plan, {}, truth.version, log); });
+  EXPECT_NE(scene_error.find("run 'decay_60'"), std::string::npos) << scene_error;
+  EXPECT_NE(scene_error.find("different scene"), std::string::npos) << scene_error;
+  // a comment-only change is the same scene
+  synthetic::write_file(dir.file("scenes/decay_60.toml"),
+                        synthetic::scene_text("decay_60") + "# a comment\n");
+  EXPECT_NO_THROW(obtain_runs(plan, {}, truth.version, log));
+  // a missing run without a launcher, then with one
+  std::filesystem::remove_all(dir.file("runs/decay_150"));
+  EXPECT_NE(message_of([&] {
+              obtain_runs(plan, {}, truth.version, log);
+            }).find("does not exist and running SPH was not allowed"),
+            std::string::npos);
+  int launched = 0;
+  const RunLauncher relaunch = [&](const std::string& scene, const std::string& out) {
+    ++launched;
+    EXPECT_NE(scene.find("decay_150.toml"), std::string::npos);
+    EXPECT_NE(out.find("runs/decay_150"), std::string::npos);
+    synthetic::write_synthetic_calibration(dir.str(), truth);  // rewrites every run
+  };
+  const auto runs = obtain_runs(plan, relaunch, truth.version, log);
+  EXPECT_EQ(launched, 1);
+  EXPECT_FALSE(runs[1].reused);
+  // a launcher that writes nothing
+  std::filesystem::remove_all(dir.file("runs/decay_150"));
+  EXPECT_NE(message_of([&] {
+              obtain_runs(
+                  plan, [](const std::string&, const std::string&) {}, truth.version, log);
+            }).find("without writing"),
+            std::string::npos);
+}
+
+TEST(Calibrate, PoorFitsAndNegativeDampingAreReported) {
+  TempDir dir("calibrate_poor");
+  synthetic::Truth truth;
+  truth.quadratic = 0.0;
+  synthetic::write_synthetic_calibration(dir.str(), truth);
+  CalibrationPlan plan = read_calibration_plan(dir.file("plan.toml"));
+  std::ostringstream log;
+  auto runs = obtain_runs(plan, {}, truth.version, log);
+  // a moment record that is mostly noise, a damping that is negative at one period
+  for (auto& r : runs)
+    if (r.planned->name == "forced_T150_a50") {
+      auto& m = r.record.series["float.moment_fluid"];
+      synthetic::add_noise(m, 5000.0, 1);
+    }
+  for (auto& r : runs)
+    if (r.planned->kind == RunKind::forced && r.planned->period == 3.5) {
+      const double w = 2 * synthetic::pi / 3.5;
+      auto& m = r.record.series["float.moment_fluid"];
+      const auto& th = r.record.series["float.theta"];
+      const double a = r.planned->name.find("a50") != std::string::npos ? 0.05 : 0.12;
+      // add +2B θ' so that the measured damping is −B
+      for (std::size_t i = 0; i < m.size(); ++i) {
+        const double v = a * w * std::cos(w * r.record.time[i]);
+        m[i] += 2.0 * truth.damping(w) * v;
+        (void)th;
+      }
+    }
+  const CalibrationResult res = calibrate(plan, runs, body_of(truth), "test");
+  const std::string summary = calibration_summary(res);
+  EXPECT_NE(summary.find("POOR FIT: forced 'forced_T150_a50': moment residual"), std::string::npos)
+      << summary;
+  EXPECT_NE(summary.find("POOR FIT: negative radiation damping"), std::string::npos) << summary;
+  EXPECT_NE(res.provenance.at("problems").find("negative radiation damping"), std::string::npos);
+}
+
+TEST(CalibrationPlan, BadPlansGetClearErrors) {
+  TempDir dir("calibrate_plan");
+  const synthetic::Truth truth;
+  synthetic::write_synthetic_calibration(dir.str(), truth, false);
+  const std::string plan = dir.file("plan.toml");
+  EXPECT_NO_THROW(read_calibration_plan(plan));
+  using wec::input::InputError;
+  // a missing case file, named with its location in the plan
+  std::filesystem::remove(dir.file("scenes/forced_T190_a120.toml"));
+  const std::string missing = message_of([&] { read_calibration_plan(plan); });
+  EXPECT_NE(missing.find("plan.toml:"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("forced_T190_a120.toml' does not exist"), std::string::npos) << missing;
+  synthetic::write_file(dir.file("scenes/forced_T190_a120.toml"), "x = 1\n");
+  // too few runs, unknown keys, unknown incident run, periods that differ
+  EXPECT_NE(message_of([&] { read_calibration_plan(plan, {"sph.dp=-1"}); }).find("sph.dp"),
+            std::string::npos);
+  EXPECT_THROW(read_calibration_plan(plan, {"sph.colour=\"red\""}), InputError);
+  {
+    std::ifstream in(plan);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string good = text;
+    const std::string key = "incident = \"empty_fixed_T250\"";
+    text.replace(text.find(key), key.size(), "incident = \"nope\"");
+    synthetic::write_file(plan, text);
+    const std::string incident = message_of([&] { read_calibration_plan(plan); });
+    EXPECT_NE(incident.find("incident 'nope' is not an [[empty_tank]] run"), std::string::npos)
+        << incident;
+    synthetic::write_file(plan, good);
+  }
+  std::ofstream(plan, std::ios::app) << "[[forced]]\nname = \"extra\"\nscene = "
+                                        "\"scenes/forced_T190_a120.toml\"\nperiod = 9.0\n";
+  const std::string periods = message_of([&] { read_calibration_plan(plan); });
+  EXPECT_NE(periods.find("must be the same set"), std::string::npos) << periods;
+}
+
+TEST(CalibrationPlan, TooFewRunsNeedAllowIncomplete) {
+  TempDir dir("calibrate_few");
+  synthetic::Truth truth;
+  truth.periods = {1.5, 2.5};
+  truth.releases = {0.1};
+  synthetic::write_synthetic_calibration(dir.str(), truth, false);
+  const std::string few = message_of([&] { read_calibration_plan(dir.file("plan.toml")); });
+  EXPECT_NE(few.find("allow_incomplete"), std::string::npos) << few;
+  EXPECT_NO_THROW(
+      read_calibration_plan(dir.file("plan.toml"), {"calibration.allow_incomplete=true"}));
+}
