@@ -1,0 +1,67 @@
+#pragma once
+// Exact gravity + buoyancy moment about the hinge for the real float shape at any pitch θ,
+// against a flat water plane z = η: still water (η = 0) or the instantaneous incident-wave
+// elevation at the float (nonlinear Froude-Krylov level uses the same call).
+//
+// Submerged volume and centroid:
+//  * closed-form spherical cap (3D) / circular segment (2D) when the plane cuts only the
+//    spherical (circular) part of the float;
+//  * otherwise (plane across the cylinder, float tilted beyond the cap case, fully dry, fully
+//    submerged) an exact slice integral along the float axis: every slice is a disc (3D) or a
+//    segment (2D) cut by a straight line, whose area and centroid are closed-form; the axial
+//    integral is split at every kink (sphere/cylinder joint, tangency of the water line) and done
+//    by tanh-sinh quadrature, accurate to round-off (tests: < 1e-12 against the closed forms).
+// rom/surface_clipping.hpp holds the general triangulated-surface clipper used to check this.
+#include <stdexcept>
+
+#include <Eigen/Dense>
+
+#include "sph/geometry/device_geometry.hpp"
+
+namespace wec::rom {
+
+class HydrostaticsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Submerged {
+  double volume = 0.0;                                 // m³ (2D: m² = m³ per metre of width)
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  // absolute; meaningless when volume = 0
+};
+
+// Closed forms (R the sphere/disc radius, d the height of the centre above the plane, |d| <= R).
+double cap_volume(double R, double d);  // sphere ∩ {z < centre − d}: π h²(3R − h)/3, h = R − d
+double cap_centroid_depth(double R,
+                          double d);  // its centroid below the centre: 3(2R − h)²/(4(3R − h))
+double segment_area(double R, double d);  // disc ∩ {z < centre − d}: R² acos(d/R) − d sqrt(R² − d²)
+double segment_centroid_depth(double R, double d);  // (2/3)(R² − d²)^{3/2} / area
+
+// The float below z = η at pitch θ by the exact slice integral (any pose; no closed-form shortcut).
+Submerged submerged_by_slices(const geometry::DeviceGeometry& g, double theta, double eta);
+// The closed-form cap/segment, valid when the plane cuts only the spherical part (else false).
+bool submerged_by_cap(const geometry::DeviceGeometry& g, double theta, double eta, Submerged& out);
+
+class Hydrostatics {
+ public:
+  Hydrostatics(const geometry::DeviceGeometry& geometry, double rho, double g);
+
+  Submerged submerged(double theta, double eta = 0.0) const;  // water plane z = eta (flat)
+  // Gravity + buoyancy moment about the hinge, positive when it lifts the float (N·m; 2D N·m/m).
+  double moment(double theta, double eta = 0.0) const;
+  double buoyancy_moment(double theta, double eta = 0.0) const;
+  double gravity_moment(double theta) const;
+  double stiffness(double theta) const;  // −dM/dθ at θ (still water), N·m/rad
+  // M(θ_eq) = 0 in still water, the stable root nearest θ = 0 (dM/dθ < 0); throws if none.
+  double equilibrium_angle() const;
+
+  const geometry::DeviceGeometry& geometry() const { return geometry_; }
+  double rho() const { return rho_; }
+  double g() const { return g_; }
+
+ private:
+  geometry::DeviceGeometry geometry_;
+  double rho_, g_;
+};
+
+}  // namespace wec::rom
