@@ -18,8 +18,8 @@ constexpr double pi = std::numbers::pi;
 // sphere's radius at its bottom) to round-off. Stored as distance from the nearer end, so nodes
 // next to an end keep their precision.
 struct TanhSinh {
-  static constexpr double step = 1.0 / 12.0;
-  static constexpr int n = 40;  // t up to n*step = 3.33: weights below 1e-16 beyond
+  static constexpr double step = 1.0 / 8.0;
+  static constexpr int n = 27;  // t up to n*step = 3.4: weights below 1e-16 beyond
   std::array<double, n + 1> gap{}, weight{};
   TanhSinh() {
     for (int k = 0; k <= n; ++k) {
@@ -96,72 +96,129 @@ bool submerged_by_cap(const geometry::DeviceGeometry& g, double theta, double et
   return true;
 }
 
-Submerged submerged_by_slices(const geometry::DeviceGeometry& g, double theta, double eta) {
-  const double R = g.radius, Hc = g.cylinder_height;
-  const bool two_d = g.is_2d();
-  const Eigen::Vector3d c = g.rotate(g.sphere_centre, theta);
-  const Eigen::Vector3d a = g.float_axis(theta);
-  // A body point c + s a + y (y ⊥ a) is wet when s a_z + y·w <= e, w = ẑ − a_z a (|w| = sin tilt).
-  const double e = eta - c.z();
-  const double az = a.z();
-  const Eigen::Vector3d w = Eigen::Vector3d::UnitZ() - az * a;
-  const double wn = w.norm();
-  const bool tilted = wn > 1e-13;
-  const Eigen::Vector3d m = tilted ? Eigen::Vector3d(w / wn) : Eigen::Vector3d::Zero();
+namespace {
+// The float at pose θ against the plane z = η, in its own frame: a body point c + s a + y (y ⊥ a)
+// is wet when s a_z + y·w <= e, with w = ẑ − a_z a (|w| = sin of the tilt), e = η − c_z. A slice at
+// axial s is a disc (3D) or a chord (2D) of half-width r(s) (sqrt(R² − s²) on the sphere, R on the
+// cylinder), wet where y·m <= δ(s) = (e − s a_z)/|w|, m = w/|w|.
+struct SlicedPose {
+  double R, Hc, e, az, wn;
+  bool tilted;
+  Eigen::Vector3d c, a, m;
+  std::vector<double> cuts;  // sorted axial breakpoints: ends, joint, water-line tangencies
 
-  // Per slice at axial s: (wet area or length, same times s, first moment along m).
-  auto slice = [&](double s) -> Eigen::Vector3d {
-    const double r = s < 0.0 ? std::sqrt(std::max(0.0, R * R - s * s)) : R;
-    double area = 0.0, mom = 0.0;
+  SlicedPose(const geometry::DeviceGeometry& g, double theta, double eta)
+      : R(g.radius), Hc(g.cylinder_height) {
+    c = g.rotate(g.sphere_centre, theta);
+    a = g.float_axis(theta);
+    e = eta - c.z();
+    az = a.z();
+    const Eigen::Vector3d w = Eigen::Vector3d::UnitZ() - az * a;
+    wn = w.norm();
+    tilted = wn > 1e-13;
+    m = tilted ? Eigen::Vector3d(w / wn) : Eigen::Vector3d::Zero();
+    cuts = {-R, 0.0, Hc};
+    auto add = [&](double s) {
+      if (std::isfinite(s) && s > -R && s < Hc) cuts.push_back(s);
+    };
     if (!tilted) {
-      if (s * az <= e) area = two_d ? 2.0 * r : pi * r * r;
+      add(e / az);  // |a_z| = 1 here
     } else {
-      const double delta = (e - s * az) / wn;  // wet part of the slice: y·m <= delta
-      if (delta >= r) {
-        area = two_d ? 2.0 * r : pi * r * r;
-      } else if (delta > -r) {
-        if (two_d) {
-          area = delta + r;
-          mom = 0.5 * (delta * delta - r * r);
-        } else {
-          const double q = std::sqrt(std::max(0.0, r * r - delta * delta));
-          area = pi * r * r - (r * r * std::acos(delta / r) - delta * q);
-          mom = -2.0 / 3.0 * q * q * q;
-        }
+      if (e * e < R * R) {  // δ = ±r on the sphere: (e − s a_z)² = |w|²(R² − s²)
+        const double root = wn * std::sqrt(R * R - e * e);
+        for (double s : {e * az - root, e * az + root})
+          if (s < 0.0) add(s);
+      }
+      if (std::abs(az) > 1e-13)  // δ = ±R on the cylinder
+        for (double s : {(e - R * wn) / az, (e + R * wn) / az})
+          if (s > 0.0) add(s);
+    }
+    std::sort(cuts.begin(), cuts.end());
+  }
+  double radius_at(double s) const { return s < 0.0 ? std::sqrt(std::max(0.0, R * R - s * s)) : R; }
+  double delta(double s) const { return (e - s * az) / wn; }
+  // 0 empty, 1 cut by the water line, 2 fully wet (at a point strictly inside a sub-interval)
+  int state(double s) const {
+    const double r = radius_at(s);
+    if (!tilted) return s * az <= e ? 2 : 0;
+    const double d = delta(s);
+    return d >= r ? 2 : (d > -r ? 1 : 0);
+  }
+  // (∫ area ds, ∫ area s ds, ∫ moment along m ds) -> volume and centroid
+  Submerged result(const Eigen::Vector3d& sum) const {
+    Submerged out;
+    out.volume = sum[0];
+    out.centroid = sum[0] > 0.0 ? Eigen::Vector3d(c + (sum[1] * a + sum[2] * m) / sum[0]) : c;
+    return out;
+  }
+};
+}  // namespace
+
+Submerged submerged_by_slices(const geometry::DeviceGeometry& g, double theta, double eta) {
+  const SlicedPose pose(g, theta, eta);
+  const bool two_d = g.is_2d();
+  // Per slice: (wet area or chord length, same times s, first moment along m).
+  auto slice = [&](double s) -> Eigen::Vector3d {
+    const double r = pose.radius_at(s);
+    double area = 0.0, mom = 0.0;
+    const int st = pose.state(s);
+    if (st == 2) {
+      area = two_d ? 2.0 * r : pi * r * r;
+    } else if (st == 1) {
+      const double delta = pose.delta(s);
+      if (two_d) {
+        area = delta + r;
+        mom = 0.5 * (delta * delta - r * r);
+      } else {
+        const double q = std::sqrt(std::max(0.0, r * r - delta * delta));
+        area = pi * r * r - (r * r * std::acos(std::clamp(delta / r, -1.0, 1.0)) - delta * q);
+        mom = -2.0 / 3.0 * q * q * q;
       }
     }
     return {area, area * s, mom};
   };
-
-  // Split the axial range at every kink of the integrand.
-  std::vector<double> cuts = {-R, 0.0, Hc};
-  auto add = [&](double s) {
-    if (std::isfinite(s) && s > -R && s < Hc) cuts.push_back(s);
-  };
-  if (!tilted) {
-    if (std::abs(az) > 0.5) add(e / az);
-  } else {
-    if (e * e < R * R) {
-      const double root = wn * std::sqrt(R * R - e * e);
-      for (double s : {e * az - root, e * az + root})
-        if (s < 0.0) add(s);
-    }
-    if (std::abs(az) > 1e-13)
-      for (double s : {(e - R * wn) / az, (e + R * wn) / az})
-        if (s > 0.0) add(s);
-  }
-  std::sort(cuts.begin(), cuts.end());
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  for (std::size_t i = 0; i + 1 < cuts.size(); ++i)
-    if (cuts[i + 1] > cuts[i]) sum += tanh_sinh().integrate(cuts[i], cuts[i + 1], slice);
+  for (std::size_t i = 0; i + 1 < pose.cuts.size(); ++i)
+    if (pose.cuts[i + 1] > pose.cuts[i])
+      sum += tanh_sinh().integrate(pose.cuts[i], pose.cuts[i + 1], slice);
+  return pose.result(sum);
+}
 
-  Submerged out;
-  out.volume = sum[0];
-  if (out.volume > 0.0)
-    out.centroid = c + (sum[1] * a + sum[2] * m) / sum[0];
-  else
-    out.centroid = c;
-  return out;
+Submerged submerged_section_closed_form(const geometry::DeviceGeometry& g, double theta,
+                                        double eta) {
+  if (!g.is_2d())
+    throw HydrostaticsError("hydrostatics: the closed-form section integral is for 2D floats");
+  const SlicedPose pose(g, theta, eta);
+  const double R = g.radius;
+  // Antiderivatives on the disc part, r = sqrt(R² − s²): ∫ r ds and ∫ s r ds.
+  auto G0 = [R](double s) {
+    const double q = std::sqrt(std::max(0.0, R * R - s * s));
+    return 0.5 * (s * q + R * R * std::asin(std::clamp(s / R, -1.0, 1.0)));
+  };
+  auto G1 = [R](double s) {
+    const double q = std::max(0.0, R * R - s * s);
+    return -q * std::sqrt(q) / 3.0;
+  };
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i + 1 < pose.cuts.size(); ++i) {
+    const double s0 = pose.cuts[i], s1 = pose.cuts[i + 1];
+    if (!(s1 > s0)) continue;
+    const int st = pose.state(0.5 * (s0 + s1));
+    if (st == 0) continue;
+    const bool disc = s1 <= 0.0;  // the joint s = 0 is always a cut
+    auto P = [&](int k) { return (std::pow(s1, k + 1) - std::pow(s0, k + 1)) / (k + 1); };
+    const double r0 = disc ? G0(s1) - G0(s0) : R * P(0);  // ∫ r
+    const double r1 = disc ? G1(s1) - G1(s0) : R * P(1);  // ∫ s r
+    if (st == 2) {
+      sum += Eigen::Vector3d(2.0 * r0, 2.0 * r1, 0.0);
+    } else {  // chord from −r to δ = p + q s
+      const double p = pose.e / pose.wn, q = -pose.az / pose.wn;
+      const double r2 = R * R * P(0) - (disc ? P(2) : 0.0);  // ∫ r²
+      sum += Eigen::Vector3d(p * P(0) + q * P(1) + r0, p * P(1) + q * P(2) + r1,
+                             0.5 * (p * p * P(0) + 2.0 * p * q * P(1) + q * q * P(2) - r2));
+    }
+  }
+  return pose.result(sum);
 }
 
 Hydrostatics::Hydrostatics(const geometry::DeviceGeometry& geometry, double rho, double g)
@@ -180,6 +237,7 @@ Hydrostatics::Hydrostatics(const geometry::DeviceGeometry& geometry, double rho,
 Submerged Hydrostatics::submerged(double theta, double eta) const {
   Submerged s;
   if (submerged_by_cap(geometry_, theta, eta, s)) return s;
+  if (geometry_.is_2d()) return submerged_section_closed_form(geometry_, theta, eta);
   return submerged_by_slices(geometry_, theta, eta);
 }
 

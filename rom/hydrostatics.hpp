@@ -8,9 +8,10 @@
 //    spherical (circular) part of the float;
 //  * otherwise (plane across the cylinder, float tilted beyond the cap case, fully dry, fully
 //    submerged) an exact slice integral along the float axis: every slice is a disc (3D) or a
-//    segment (2D) cut by a straight line, whose area and centroid are closed-form; the axial
-//    integral is split at every kink (sphere/cylinder joint, tangency of the water line) and done
-//    by tanh-sinh quadrature, accurate to round-off (tests: < 1e-12 against the closed forms).
+//    chord (2D) cut by a straight line, whose area and centroid are closed-form; the axial
+//    integral is split at every kink (sphere/cylinder joint, tangency of the water line). 3D: by
+//    tanh-sinh quadrature, accurate to round-off (tests: < 1e-12 against the closed forms);
+//    2D: integrated in closed form (circle segment + rectangle pieces).
 // rom/surface_clipping.hpp holds the general triangulated-surface clipper used to check this.
 #include <stdexcept>
 
@@ -39,6 +40,10 @@ double segment_centroid_depth(double R, double d);  // (2/3)(R² − d²)^{3/2} 
 
 // The float below z = η at pitch θ by the exact slice integral (any pose; no closed-form shortcut).
 Submerged submerged_by_slices(const geometry::DeviceGeometry& g, double theta, double eta);
+// 2D only, any pose: the same slices integrated in closed form (circle-segment and rectangle
+// pieces: ∫ sqrt(R² − s²) ds and polynomials between the breakpoints), no quadrature.
+Submerged submerged_section_closed_form(const geometry::DeviceGeometry& g, double theta,
+                                        double eta);
 // The closed-form cap/segment, valid when the plane cuts only the spherical part (else false).
 bool submerged_by_cap(const geometry::DeviceGeometry& g, double theta, double eta, Submerged& out);
 

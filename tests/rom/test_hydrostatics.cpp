@@ -162,3 +162,33 @@ TEST(Hydrostatics, RejectsBadInput) {
   d.mass = -1.0;
   EXPECT_THROW(Hydrostatics(d, rho, g), wec::rom::HydrostaticsError);
 }
+
+TEST(Hydrostatics, TwoDClosedFormAgreesWithTheQuadratureEverywhere) {
+  // Two independent evaluations of the same exact integral: closed-form antiderivatives and
+  // tanh-sinh quadrature, over poses from fully dry to fully submerged, tilts up to ±60°.
+  const DeviceGeometry d = section_2d();
+  int wet_and_cut = 0;
+  for (double theta = -1.0; theta <= 1.0; theta += 0.05)
+    for (double eta = -1.5; eta <= 1.5; eta += 0.1) {
+      const Submerged a = wec::rom::submerged_section_closed_form(d, theta, eta);
+      const Submerged b = wec::rom::submerged_by_slices(d, theta, eta);
+      ASSERT_NEAR(a.volume, b.volume, 1e-13) << theta << " " << eta;
+      if (a.volume > 1e-9) {
+        EXPECT_LT((a.centroid - b.centroid).norm(), 1e-11) << theta << " " << eta;
+        if (a.volume < 0.99 * d.float_volume()) ++wet_and_cut;
+      }
+    }
+  EXPECT_GT(wet_and_cut, 100);
+}
+
+TEST(Hydrostatics, FroudeScaledDevicesFloatAtTheSameAngle) {
+  const DeviceGeometry d = DeviceGeometry::wavestar_1to10();
+  const double theta = Hydrostatics(d, rho, g).equilibrium_angle();
+  for (double s : {5.0, 10.0}) {
+    const Hydrostatics hs(d.scaled(s), rho, g);
+    EXPECT_NEAR(hs.equilibrium_angle(), theta, 1e-9) << "D = " << s;
+    // moments scale as s^4, stiffness too
+    EXPECT_NEAR(hs.stiffness(theta) / Hydrostatics(d, rho, g).stiffness(theta), std::pow(s, 4),
+                1e-5 * std::pow(s, 4));
+  }
+}
