@@ -76,29 +76,44 @@ double segment_centroid_depth(double R, double d) {
   return 2.0 / 3.0 * q * std::sqrt(q) / a;
 }
 
-bool submerged_by_cap(const geometry::DeviceGeometry& g, double theta, double eta, Submerged& out) {
+namespace {
+// The water plane z = η + slope (x − x_ref), x_ref the sphere centre's x at θ = 0: unit upward
+// normal N and a point p0 on it; N·(p − p0) is the height of p above the plane.
+struct Plane {
+  Eigen::Vector3d normal, point;
+  Plane(const geometry::DeviceGeometry& g, double eta, double slope)
+      : normal(Eigen::Vector3d(-slope, 0.0, 1.0).normalized()),
+        point(g.sphere_centre.x(), 0.0, eta) {}
+};
+}  // namespace
+
+bool submerged_by_cap(const geometry::DeviceGeometry& g, double theta, double eta, Submerged& out,
+                      double slope) {
+  const Plane plane(g, eta, slope);
+  const Eigen::Vector3d& n = plane.normal;
   const Eigen::Vector3d c = g.rotate(g.sphere_centre, theta);
   const Eigen::Vector3d a = g.float_axis(theta);
   const double R = g.radius;
-  const double d = c.z() - eta;  // centre height above the plane
-  const double sin_tilt = std::sqrt(std::max(0.0, 1.0 - a.z() * a.z()));
-  // The cap {z < η} stays inside the lower hemisphere iff the hemisphere's rim is dry:
-  // its lowest point c − R sin(tilt) ẑ lies above the plane (and the axis points up).
-  if (!(a.z() > 0.0) || d < R * sin_tilt) return false;
-  const Eigen::Vector3d down(0.0, 0.0, -1.0);
+  const double d = n.dot(c - plane.point);  // centre height above the plane
+  const double na = n.dot(a);
+  const double sin_tilt = std::sqrt(std::max(0.0, 1.0 - na * na));  // axis against the normal
+  // The cap below the plane stays inside the lower hemisphere iff the hemisphere's rim is dry:
+  // its lowest point (relative to the plane) c − R sin(tilt) N⊥ lies above it, axis pointing up.
+  if (!(na > 0.0) || d < R * sin_tilt) return false;
   if (g.is_2d()) {
     out.volume = segment_area(R, d);
-    out.centroid = c + segment_centroid_depth(R, d) * down;
+    out.centroid = c - segment_centroid_depth(R, d) * n;
   } else {
     out.volume = cap_volume(R, d);
-    out.centroid = c + cap_centroid_depth(R, d) * down;
+    out.centroid = c - cap_centroid_depth(R, d) * n;
   }
   return true;
 }
 
 namespace {
-// The float at pose θ against the plane z = η, in its own frame: a body point c + s a + y (y ⊥ a)
-// is wet when s a_z + y·w <= e, with w = ẑ − a_z a (|w| = sin of the tilt), e = η − c_z. A slice at
+// The float at pose θ against the water plane (normal N through p0), in its own frame: a body
+// point c + s a + y (y ⊥ a) is wet when s a_N + y·w <= e, with a_N = N·a, w = N − a_N a (|w| = sin
+// of the tilt against the plane), e = N·(p0 − c) (a_N is stored as az). A slice at
 // axial s is a disc (3D) or a chord (2D) of half-width r(s) (sqrt(R² − s²) on the sphere, R on the
 // cylinder), wet where y·m <= δ(s) = (e − s a_z)/|w|, m = w/|w|.
 struct SlicedPose {
@@ -107,13 +122,14 @@ struct SlicedPose {
   Eigen::Vector3d c, a, m;
   std::vector<double> cuts;  // sorted axial breakpoints: ends, joint, water-line tangencies
 
-  SlicedPose(const geometry::DeviceGeometry& g, double theta, double eta)
+  SlicedPose(const geometry::DeviceGeometry& g, double theta, double eta, double slope)
       : R(g.radius), Hc(g.cylinder_height) {
+    const Plane plane(g, eta, slope);
     c = g.rotate(g.sphere_centre, theta);
     a = g.float_axis(theta);
-    e = eta - c.z();
-    az = a.z();
-    const Eigen::Vector3d w = Eigen::Vector3d::UnitZ() - az * a;
+    e = plane.normal.dot(plane.point - c);
+    az = plane.normal.dot(a);
+    const Eigen::Vector3d w = plane.normal - az * a;
     wn = w.norm();
     tilted = wn > 1e-13;
     m = tilted ? Eigen::Vector3d(w / wn) : Eigen::Vector3d::Zero();
@@ -154,8 +170,9 @@ struct SlicedPose {
 };
 }  // namespace
 
-Submerged submerged_by_slices(const geometry::DeviceGeometry& g, double theta, double eta) {
-  const SlicedPose pose(g, theta, eta);
+Submerged submerged_by_slices(const geometry::DeviceGeometry& g, double theta, double eta,
+                              double slope) {
+  const SlicedPose pose(g, theta, eta, slope);
   const bool two_d = g.is_2d();
   // Per slice: (wet area or chord length, same times s, first moment along m).
   auto slice = [&](double s) -> Eigen::Vector3d {
@@ -184,11 +201,11 @@ Submerged submerged_by_slices(const geometry::DeviceGeometry& g, double theta, d
   return pose.result(sum);
 }
 
-Submerged submerged_section_closed_form(const geometry::DeviceGeometry& g, double theta,
-                                        double eta) {
+Submerged submerged_section_closed_form(const geometry::DeviceGeometry& g, double theta, double eta,
+                                        double slope) {
   if (!g.is_2d())
     throw HydrostaticsError("hydrostatics: the closed-form section integral is for 2D floats");
-  const SlicedPose pose(g, theta, eta);
+  const SlicedPose pose(g, theta, eta, slope);
   const double R = g.radius;
   // Antiderivatives on the disc part, r = sqrt(R² − s²): ∫ r ds and ∫ s r ds.
   auto G0 = [R](double s) {
@@ -211,11 +228,14 @@ Submerged submerged_section_closed_form(const geometry::DeviceGeometry& g, doubl
     const double r1 = disc ? G1(s1) - G1(s0) : R * P(1);  // ∫ s r
     if (st == 2) {
       sum += Eigen::Vector3d(2.0 * r0, 2.0 * r1, 0.0);
-    } else {  // chord from −r to δ = p + q s
-      const double p = pose.e / pose.wn, q = -pose.az / pose.wn;
+    } else {  // chord from −r to δ(s), δ linear: exact integrals from its end values, no
+              // cancellation when the plane is nearly square to the axis (δ steep)
+      const double h = s1 - s0, d0 = pose.delta(s0), d1 = pose.delta(s1);
+      const double i_d = 0.5 * h * (d0 + d1);
+      const double i_sd = h * (2.0 * s0 * d0 + s0 * d1 + s1 * d0 + 2.0 * s1 * d1) / 6.0;
+      const double i_dd = h * (d0 * d0 + d0 * d1 + d1 * d1) / 3.0;
       const double r2 = R * R * P(0) - (disc ? P(2) : 0.0);  // ∫ r²
-      sum += Eigen::Vector3d(p * P(0) + q * P(1) + r0, p * P(1) + q * P(2) + r1,
-                             0.5 * (p * p * P(0) + 2.0 * p * q * P(1) + q * q * P(2) - r2));
+      sum += Eigen::Vector3d(i_d + r0, i_sd + r1, 0.5 * (i_dd - r2));
     }
   }
   return pose.result(sum);
@@ -234,18 +254,21 @@ Hydrostatics::Hydrostatics(const geometry::DeviceGeometry& geometry, double rho,
     throw HydrostaticsError(fmt::format("hydrostatics: gravity {} must be > 0", g));
 }
 
-Submerged Hydrostatics::submerged(double theta, double eta) const {
+Submerged Hydrostatics::submerged(double theta, double eta, double slope) const {
   Submerged s;
-  if (submerged_by_cap(geometry_, theta, eta, s)) return s;
-  if (geometry_.is_2d()) return submerged_section_closed_form(geometry_, theta, eta);
-  return submerged_by_slices(geometry_, theta, eta);
+  if (submerged_by_cap(geometry_, theta, eta, s, slope)) return s;
+  if (geometry_.is_2d()) return submerged_section_closed_form(geometry_, theta, eta, slope);
+  return submerged_by_slices(geometry_, theta, eta, slope);
 }
 
-double Hydrostatics::buoyancy_moment(double theta, double eta) const {
-  const Submerged s = submerged(theta, eta);
+double Hydrostatics::buoyancy_moment(double theta, double eta, double slope) const {
+  const Submerged s = submerged(theta, eta, slope);
   if (s.volume <= 0.0) return 0.0;
-  // A vertical force F at point p has virtual work F·dp/dθ = F (lift_sign)(p_x − hinge_x).
-  return rho_ * g_ * s.volume * geometry_.lift_sign() * (s.centroid.x() - geometry_.hinge.x());
+  // p = ρ g (plane height − z) has the uniform gradient ρ g (slope, 0, −1): the force
+  // −∫∇p dV = ρ g V (−slope, 0, 1) acts through the wet centroid b; its virtual work per unit
+  // pitch is F·db/dθ, db/dθ = lift_sign (−(z_b − z_h), 0, x_b − x_h).
+  const double dx = s.centroid.x() - geometry_.hinge.x(), dz = s.centroid.z() - geometry_.hinge.z();
+  return rho_ * g_ * s.volume * geometry_.lift_sign() * (dx + slope * dz);
 }
 
 double Hydrostatics::gravity_moment(double theta) const {
@@ -253,8 +276,8 @@ double Hydrostatics::gravity_moment(double theta) const {
   return -geometry_.mass * g_ * geometry_.lift_sign() * (cog.x() - geometry_.hinge.x());
 }
 
-double Hydrostatics::moment(double theta, double eta) const {
-  return gravity_moment(theta) + buoyancy_moment(theta, eta);
+double Hydrostatics::moment(double theta, double eta, double slope) const {
+  return gravity_moment(theta) + buoyancy_moment(theta, eta, slope);
 }
 
 double Hydrostatics::stiffness(double theta) const {

@@ -168,17 +168,20 @@ TEST(Hydrostatics, TwoDClosedFormAgreesWithTheQuadratureEverywhere) {
   // tanh-sinh quadrature, over poses from fully dry to fully submerged, tilts up to ±60°.
   const DeviceGeometry d = section_2d();
   int wet_and_cut = 0;
-  for (double theta = -1.0; theta <= 1.0; theta += 0.05)
-    for (double eta = -1.5; eta <= 1.5; eta += 0.1) {
-      const Submerged a = wec::rom::submerged_section_closed_form(d, theta, eta);
-      const Submerged b = wec::rom::submerged_by_slices(d, theta, eta);
-      ASSERT_NEAR(a.volume, b.volume, 1e-13) << theta << " " << eta;
-      if (a.volume > 1e-9) {
-        EXPECT_LT((a.centroid - b.centroid).norm(), 1e-11) << theta << " " << eta;
-        if (a.volume < 0.99 * d.float_volume()) ++wet_and_cut;
+  for (double slope : {0.0, -0.3, 0.2})
+    for (double theta = -1.0; theta <= 1.0; theta += 0.05)
+      for (double eta = -1.5; eta <= 1.5; eta += 0.1) {
+        const Submerged a = wec::rom::submerged_section_closed_form(d, theta, eta, slope);
+        const Submerged b = wec::rom::submerged_by_slices(d, theta, eta, slope);
+        ASSERT_NEAR(a.volume, b.volume, 1e-13) << theta << " " << eta << " " << slope;
+        if (a.volume > 1e-9) {
+          // compare first moments: a nearly dry float's centroid is ill-conditioned, its moment not
+          EXPECT_LT((a.centroid - b.centroid).norm() * a.volume, 1e-14)
+              << theta << " " << eta << " " << slope;
+          if (a.volume < 0.99 * d.float_volume()) ++wet_and_cut;
+        }
       }
-    }
-  EXPECT_GT(wet_and_cut, 100);
+  EXPECT_GT(wet_and_cut, 300);
 }
 
 TEST(Hydrostatics, FroudeScaledDevicesFloatAtTheSameAngle) {

@@ -78,3 +78,72 @@ TEST(HydrostaticsClipping, PolygonClipperConvergesToTheExactSection2D) {
   g.shape = FloatShape::CylinderSection2D;
   check_convergence(g, "2D");
 }
+
+namespace {
+// Turn a mesh about p0 by φ in the (x, z) plane (counter-clockwise).
+Eigen::Vector3d turn(const Eigen::Vector3d& v, const Eigen::Vector3d& p0, double phi) {
+  const Eigen::Vector3d d = v - p0;
+  return p0 + Eigen::Vector3d(std::cos(phi) * d.x() - std::sin(phi) * d.z(), d.y(),
+                              std::sin(phi) * d.x() + std::cos(phi) * d.z());
+}
+}  // namespace
+
+TEST(HydrostaticsClipping, SlopedWaterPlaneAgreesWithTheTurnedMesh) {
+  // The float below the plane z = η + s (x − x_c0) is the float turned by −atan(s) about a point
+  // of the plane, below the level plane through that point, turned back.
+  const DeviceGeometry g = DeviceGeometry::wavestar_1to10();
+  const auto body = wec::rom::float_mesh(g, 256);
+  for (double slope : {-0.15, 0.08, 0.3})
+    for (double theta : {-0.2, 0.0, 0.15})
+      for (double eta : {-0.1, 0.05, 0.3}) {
+        const Eigen::Vector3d p0(g.sphere_centre.x(), 0.0, eta);
+        const double beta = std::atan(slope);
+        auto mesh = body.transformed(g, theta);
+        for (auto& v : mesh.vertices) v = turn(v, p0, -beta);
+        Submerged m = wec::rom::clip_below(mesh, eta);
+        m.centroid = turn(m.centroid, p0, beta);
+        const Submerged exact = wec::rom::submerged_by_slices(g, theta, eta, slope);
+        ASSERT_GT(exact.volume, 0.0);
+        // thin caps have a large relative facet error: compare against the whole float's volume
+        EXPECT_NEAR(m.volume, exact.volume, 5e-4 * g.float_volume())
+            << slope << " " << theta << " " << eta;
+        EXPECT_LT((m.centroid - exact.centroid).norm(), 1e-3)
+            << slope << " " << theta << " " << eta;
+        Submerged cap;
+        if (wec::rom::submerged_by_cap(g, theta, eta, cap, slope)) {
+          EXPECT_NEAR(cap.volume / exact.volume, 1.0, 1e-12);
+          EXPECT_LT((cap.centroid - exact.centroid).norm(), 1e-12);
+        }
+      }
+}
+
+TEST(HydrostaticsClipping, SlopedPlaneMomentIsThePressureIntegral) {
+  // Fully submerged under a sloped plane: the buoyancy moment equals the virtual work of
+  // p = ρ g (η + s (x − x_c0) − z) on the closed mesh, −∮ p n·(dr/dθ) dS, integrated with the
+  // edge-midpoint rule (exact for the quadratic integrand on each flat triangle).
+  const DeviceGeometry g = DeviceGeometry::wavestar_1to10();
+  const wec::rom::Hydrostatics hs(g, 1000.0, 9.81);
+  const auto body = wec::rom::float_mesh(g, 256);
+  for (double slope : {-0.2, 0.0, 0.25})
+    for (double theta : {-0.3, 0.1}) {
+      const double eta = 2.5;
+      const auto mesh = body.transformed(g, theta);
+      auto p = [&](const Eigen::Vector3d& r) {
+        return 1000.0 * 9.81 * (eta + slope * (r.x() - g.sphere_centre.x()) - r.z());
+      };
+      auto drdtheta = [&](const Eigen::Vector3d& r) {  // rigid rotation about the hinge
+        return Eigen::Vector3d(-(r.z() - g.hinge.z()), 0.0, r.x() - g.hinge.x());
+      };
+      double work = 0.0;
+      for (const auto& t : mesh.triangles) {
+        const auto &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
+        const Eigen::Vector3d area_n = 0.5 * (b - a).cross(c - a);
+        for (const Eigen::Vector3d& q :
+             {Eigen::Vector3d(0.5 * (a + b)), Eigen::Vector3d(0.5 * (b + c)),
+              Eigen::Vector3d(0.5 * (c + a))})
+          work -= p(q) * area_n.dot(drdtheta(q)) / 3.0;
+      }
+      EXPECT_NEAR(work / hs.buoyancy_moment(theta, eta, slope), 1.0, 1e-3)
+          << "slope " << slope << " theta " << theta;
+    }
+}
