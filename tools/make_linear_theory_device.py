@@ -4,6 +4,7 @@
     /usr/bin/python3 tools/make_linear_theory_device.py            # both files
     /usr/bin/python3 tools/make_linear_theory_device.py --dim 3    # cases/wavestar_1to10.linear-theory.toml
     /usr/bin/python3 tools/make_linear_theory_device.py --dim 2    # cases/wavestar_2d.linear-theory.toml
+    /usr/bin/python3 tools/make_linear_theory_device.py --check    # formula self-checks (run by ctest)
 
 3D (from ../shared/validation/hemisphere_hulme1982_added_mass_damping.csv, Hulme 1982):
   All wetted normals of a sphere pass through its centre, so the radiation and excitation forces act
@@ -307,12 +308,50 @@ def make_2d(path):
     return summary
 
 
+def self_check():
+    """Consistency checks of the formulas above against limits they must reach (exit 1 on failure)."""
+    heave, surge = read_hulme(CSV)
+    failures = []
+    # 1. Heave Haskind in Hulme's units is the CSV's derived Xn = sqrt(4B/(3πK)).
+    m_ref = RHO * 2.0 / 3.0 * math.pi * R ** 3
+    with open(CSV) as f:
+        rows = [l.strip().split(",") for l in f if l.startswith("heave,")]
+    for row in rows:
+        K, B, xn = float(row[1]), float(row[3]), float(row[4])
+        w = math.sqrt(K * G / R)
+        X3 = math.sqrt(2 * RHO * G ** 3 * B * m_ref * w / w ** 3)
+        if abs(X3 / (RHO * G * math.pi * R ** 2) / xn - 1) > 1e-4:
+            failures.append(f"heave Haskind at K = {K}: {X3 / (RHO * G * math.pi * R ** 2)} vs CSV Xn {xn}")
+    # 2. Surge Haskind (factor 4, not 2) against the long-wave limit (ρV + a11) ω² of a small body:
+    #    within 12 % at K = 0.1, 0.2 where B is still resolved by the table's digits.
+    ratios = []
+    for K, A, B in surge[:2]:
+        w = math.sqrt(K * G / R)
+        X1 = math.sqrt(4 * RHO * G ** 3 * B * m_ref * w / w ** 3)
+        ratios.append(X1 / ((1 + A) * m_ref * w * w))
+    if not all(abs(r - 1) < 0.12 for r in ratios):
+        failures.append(f"surge Haskind vs long-wave limit: ratios {ratios}")
+    # 3. Heave added mass tends to the exact A(∞) = 0.5 used for I_∞ (1/K extrapolation of K = 9, 10).
+    a9, a10 = heave[-2, 1], heave[-1, 1]
+    a_inf = a10 + (a10 - a9) * (1 / 10) / (1 / 9 - 1 / 10)
+    if abs(a_inf - 0.5) > 0.01:
+        failures.append(f"heave A(inf) extrapolates to {a_inf}, not 0.5")
+    print(f"self-check: heave Haskind = CSV Xn ({len(rows)} rows); surge Haskind / long-wave limit "
+          f"= {ratios[0]:.3f}, {ratios[1]:.3f}; heave A(inf) extrapolated {a_inf:.4f} (exact 0.5)")
+    for f in failures:
+        print("FAILED:", f)
+    return 1 if failures else 0
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--dim", type=int, choices=[2, 3], help="write only the 2D or the 3D file")
+    ap.add_argument("--check", action="store_true", help="run the formula self-checks and exit")
     ap.add_argument("--out-dir", default=os.path.join(ROOT, "cases"),
                     help="folder for the files (default: cases/ of this repository)")
     args = ap.parse_args()
+    if args.check:
+        return self_check()
     if args.dim in (None, 3):
         out = os.path.join(args.out_dir, "wavestar_1to10.linear-theory.toml")
         print(f"{out}: {make_3d(out)}")

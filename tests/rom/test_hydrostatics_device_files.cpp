@@ -81,3 +81,11 @@ TEST(HydrostaticsDeviceFiles, ShippedFilesAreWhatTheGeneratorWrites) {
         << name << " differs from the generator's output: rerun tools/make_linear_theory_device.py";
   }
 }
+
+TEST(HydrostaticsDeviceFiles, GeneratorFormulasReachTheirKnownLimits) {
+  // Heave Haskind = the CSV's derived Xn; surge Haskind (factor 4) within 12 % of the long-wave
+  // limit (ρV + a11) ω²; heave added mass tends to the exact 0.5 used for I_∞.
+  const std::string cmd = "/usr/bin/python3 " + std::string(WECSPH_SOURCE_DIR) +
+                          "/tools/make_linear_theory_device.py --check";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+}
