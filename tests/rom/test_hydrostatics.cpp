@@ -195,3 +195,25 @@ TEST(Hydrostatics, FroudeScaledDevicesFloatAtTheSameAngle) {
                 1e-5 * std::pow(s, 4));
   }
 }
+
+TEST(Hydrostatics, MirroredDeviceBehavesTheSame) {
+  // The same device facing the other way (float up-wave of the hinge): θ > 0 still lifts the
+  // float, so moments, equilibrium and PTO lever are unchanged.
+  const DeviceGeometry d = DeviceGeometry::wavestar_1to10();
+  DeviceGeometry m = d;
+  auto mirror = [&](const Eigen::Vector3d& p) {
+    return Eigen::Vector3d(2.0 * d.sphere_centre.x() - p.x(), p.y(), p.z());
+  };
+  m.hinge = mirror(d.hinge), m.cog = mirror(d.cog);
+  m.pto_fixed = mirror(d.pto_fixed), m.pto_arm = mirror(d.pto_arm);
+  ASSERT_EQ(m.lift_sign(), -1.0);
+  const Hydrostatics a(d, rho, g), b(m, rho, g);
+  for (double theta : {-0.3, -0.05, 0.0, 0.1, 0.3})
+    for (double eta : {-0.1, 0.0, 0.2}) {
+      EXPECT_NEAR(a.moment(theta, eta), b.moment(theta, eta), 1e-9) << theta << " " << eta;
+      // a slope seen from the mirrored device is the opposite slope
+      EXPECT_NEAR(a.moment(theta, eta, 0.1), b.moment(theta, eta, -0.1), 1e-9) << theta;
+    }
+  EXPECT_NEAR(a.equilibrium_angle(), b.equilibrium_angle(), 1e-12);
+  EXPECT_NEAR(d.pto_lever(0.2), m.pto_lever(0.2), 1e-12);
+}
