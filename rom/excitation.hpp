@@ -1,0 +1,47 @@
+#pragma once
+// Linear wave excitation moment from the transfer function X(ω): for an incident wave
+// η(x0, t) = Σ a_i cos(ω_i t + ψ_i) at the float (x0 = sphere centre), the moment is
+// M(t) = r(t) Σ |X(ω_i)| a_i cos(ω_i t + ψ_i + arg X(ω_i)), with r(t) a half-cosine ramp.
+#include <vector>
+
+#include "rom/device_file.hpp"
+#include "sph/waves/wave_theory.hpp"
+
+namespace wec::rom {
+
+struct Ramp {
+  double duration = 0.0;  // s; 0 = no ramp
+  double value(double t) const;
+};
+
+struct Harmonic {
+  double amplitude;  // N·m (moment) or m (elevation)
+  double omega;      // rad/s
+  double phase;      // rad
+};
+
+class Excitation {
+ public:
+  // Regular linear wave of height H and period T, time origin at a crest over the float.
+  static Excitation regular(const HydroTables& tables, double H, double T, double ramp);
+  // Irregular sea from wave components η = Σ a cos(k x − ω t + φ), evaluated at x0.
+  static Excitation irregular(const HydroTables& tables,
+                              const std::vector<waves::WaveComponent>& components, double x0,
+                              double ramp);
+
+  double moment(double t) const;     // N·m, ramped
+  double elevation(double t) const;  // m at the float, ramped
+  // The frequency used for the constant-coefficient radiation level: the regular wave's ω,
+  // or the spectral peak for an irregular sea.
+  double representative_omega() const { return omega_rep_; }
+  const std::vector<Harmonic>& moment_harmonics() const { return moment_; }
+  const std::vector<Harmonic>& elevation_harmonics() const { return elevation_; }
+  const Ramp& ramp() const { return ramp_; }
+
+ private:
+  std::vector<Harmonic> moment_, elevation_;
+  Ramp ramp_;
+  double omega_rep_ = 0.0;
+};
+
+}  // namespace wec::rom

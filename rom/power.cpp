@@ -1,0 +1,158 @@
+#include "rom/power.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "sph/input/parameter_dictionary.hpp"
+
+namespace wec::rom {
+
+Simulation simulate(const PitchModel& model, const Schedule& s, const Tolerances& tol) {
+  CvodeIntegrator cv(model, tol);
+  const std::vector<double> y0 = model.initial_state();
+  cv.start(0.0, y0);
+  Simulation out;
+  auto record = [&](double t) {
+    const double* y = cv.state().data();
+    out.series.t.push_back(t);
+    out.series.theta.push_back(y[0]);
+    out.series.omega.push_back(y[1]);
+    out.series.eta.push_back(model.excitation().elevation(t));
+    out.series.excitation.push_back(model.excitation().moment(t));
+    out.series.power.push_back(model.absorbed_power(y));
+  };
+  // march in check_dt steps: record the series, and θ extremes inside the window
+  const double dt = s.check_dt > 0 ? s.check_dt : (s.t_end - s.average_from) / 200;
+  if (s.record) record(0.0);
+  std::vector<double> at_start;
+  double t = 0.0;
+  out.theta_min = std::numeric_limits<double>::infinity();
+  out.theta_max = -std::numeric_limits<double>::infinity();
+  const long n = static_cast<long>(std::ceil(s.t_end / dt - 1e-9));
+  bool started = s.average_from <= 0;
+  if (started) at_start = y0;
+  for (long i = 1; i <= n; ++i) {
+    double next = std::min(s.t_end, static_cast<double>(i) * dt);
+    if (!started && next >= s.average_from) {
+      // stop exactly at the window start
+      cv.advance(s.average_from);
+      at_start.assign(cv.state().begin(), cv.state().end());
+      started = true;
+    }
+    cv.advance(next);
+    t = next;
+    if (s.record) record(t);
+    if (started) {
+      out.theta_min = std::min(out.theta_min, cv.state()[0]);
+      out.theta_max = std::max(out.theta_max, cv.state()[0]);
+    }
+  }
+  const auto y = cv.state();
+  const double span = s.t_end - s.average_from;
+  auto mean = [&](PitchModel::Accumulator a) {
+    const std::size_t k = model.accumulator(a);
+    return (y[k] - at_start[k]) / span;
+  };
+  out.duration = span;
+  out.average_from = s.average_from;
+  out.mean_power = mean(PitchModel::kPtoWork);
+  out.excitation_power = mean(PitchModel::kExcitationWork);
+  out.radiated_power = mean(PitchModel::kRadiationWork);
+  out.viscous_power = mean(PitchModel::kViscousWork);
+  const double c = 2 * mean(PitchModel::kFourierCos);    // A cos p
+  const double sn = -2 * mean(PitchModel::kFourierSin);  // A sin p
+  out.amplitude = std::hypot(c, sn);
+  out.phase = std::atan2(sn, c);
+  out.steps = cv.steps();
+  return out;
+}
+
+CaptureWidth capture_width_regular(double P, double D, double H, double T, const Water& w) {
+  CaptureWidth c;
+  c.incident_deep = waves::incident_power_deep(H, T, w.density, w.gravity);
+  c.incident_finite = waves::incident_power(H, T, w.depth, w.density, w.gravity);
+  c.cwr_deep = P / (D * c.incident_deep);
+  c.cwr_finite = P / (D * c.incident_finite);
+  return c;
+}
+
+CaptureWidth capture_width_irregular(double P, double D,
+                                     const std::vector<waves::WaveComponent>& components,
+                                     const Water& w) {
+  CaptureWidth c{0, 0, 0, 0};
+  for (const auto& k : components) {
+    const double e = w.density * w.gravity * 0.5 * k.amplitude * k.amplitude;  // J/m²
+    const double T = 2 * std::numbers::pi / k.omega;
+    c.incident_deep += e * w.gravity / (2 * k.omega);
+    c.incident_finite +=
+        e * waves::RegularWave{1.0, T, w.depth, w.gravity, w.density}.group_velocity();
+  }
+  c.cwr_deep = P / (D * c.incident_deep);
+  c.cwr_finite = P / (D * c.incident_finite);
+  return c;
+}
+
+RegularPowerProblem::RegularPowerProblem(const Device& device, const Fidelity& fidelity, double H,
+                                         double T, const RegularOptions& options,
+                                         std::shared_ptr<const RadiationStateSpace> memory)
+    : device_(device), H_(H), T_(T), options_(options) {
+  if (!(H > 0) || !std::isfinite(H))
+    throw input::InputError(fmt::format("--H {}: wave height must be positive", H));
+  if (!(T > 0) || !std::isfinite(T))
+    throw input::InputError(fmt::format("--T {}: wave period must be positive", T));
+  try {
+    waves::check_breaking(H, T, device.water.depth, options.allow_breaking);
+  } catch (const std::exception& e) {
+    throw input::InputError(fmt::format(
+        "--H {:g} m at --T {:g} s (water.depth {:g} m): {} (pass --allow-breaking to insist)", H, T,
+        device.water.depth, e.what()));
+  }
+  const double w = 2 * std::numbers::pi / T;
+  const auto& om = device.hydro.omega;
+  if (!device.hydro.covers(w))
+    throw input::InputError(fmt::format(
+        "--T {:g} s: wave frequency {:.4g} rad/s is outside the device's hydrodynamics.omega "
+        "table [{:.4g}, {:.4g}] rad/s ({})",
+        T, w, om.front(), om.back(), device.source));
+  linear_ = linearise(device, w);
+  model_ = std::make_unique<PitchModel>(
+      device, fidelity, Excitation::regular(device.hydro, H, T, options.ramp_periods * T),
+      std::move(memory));
+  schedule_.average_from = (options.ramp_periods + options.transient_periods) * T;
+  schedule_.t_end = schedule_.average_from + options.periods * T;
+  schedule_.check_dt = T / std::max(1, options.samples_per_period);
+  schedule_.record = options.record;
+  tol_ = options.tol;
+  if (tol_.max_step <= 0) tol_.max_step = T / 10;
+}
+
+Schedule RegularPowerProblem::schedule(double C) const {
+  const auto& l = linear_;
+  const double sigma =
+      (l.damping + std::max(C, 0.0) * l.lever * l.lever) / (2 * (l.inertia + l.added_inertia));
+  double transient = options_.transient_periods * T_;
+  if (sigma > 0) transient = std::max(transient, std::log(1 / options_.transient_decay) / sigma);
+  transient = std::min(transient,
+                       std::max(options_.transient_periods, options_.max_transient_periods) * T_);
+  transient = T_ * std::ceil(transient / T_ - 1e-9);  // whole periods
+  Schedule s = schedule_;
+  s.average_from = options_.ramp_periods * T_ + transient;
+  s.t_end = s.average_from + options_.periods * T_;
+  return s;
+}
+
+Simulation RegularPowerProblem::run(double C) const {
+  ++evaluations_;
+  PitchModel& m = *model_;
+  m.set_damping(C);
+  return simulate(m, schedule(C), tol_);
+}
+
+CaptureWidth RegularPowerProblem::capture_width(double P) const {
+  return capture_width_regular(P, device_.diameter(), H_, T_, device_.water);
+}
+
+}  // namespace wec::rom

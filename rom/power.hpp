@@ -1,0 +1,100 @@
+#pragma once
+// Mean absorbed power: integrate the pitch model over a schedule and take the mean of each
+// energy flow over the averaging window (whole periods after the transient for regular waves,
+// the record after the ramp for irregular seas); capture width ratio CWR = P / (D P_w) with the
+// deep-water incident power the seed uses (its Eq. 9) and the finite-depth one.
+#include <memory>
+#include <vector>
+
+#include "rom/cvode_integrator.hpp"
+#include "rom/device_file.hpp"
+#include "rom/fidelity.hpp"
+#include "rom/linear_theory.hpp"
+#include "rom/pitch_model.hpp"
+#include "sph/waves/wave_theory.hpp"
+
+namespace wec::rom {
+
+struct Schedule {
+  double average_from = 0;  // s
+  double t_end = 0;         // s
+  double check_dt = 0;      // s: θ extremes checked (and series sampled) at this interval
+  bool record = false;      // keep the time series at check_dt
+};
+
+struct TimeSeries {
+  std::vector<double> t, theta, omega, eta, excitation, power;
+};
+
+struct Simulation {
+  double mean_power = 0;        // absorbed by the PTO, W
+  double excitation_power = 0;  // work done by the waves (excitation + nonlinear FK), W
+  double radiated_power = 0;    // W
+  double viscous_power = 0;     // W
+  double amplitude = 0;         // first harmonic of θ − θ_eq at the representative ω, rad
+  double phase = 0;             // rad, relative to η = a cos ωt at the float
+  double theta_min = 0, theta_max = 0;  // over the averaging window, rad
+  double average_from = 0;              // start of the averaging window, s
+  double duration = 0;                  // averaging window, s
+  long steps = 0;
+  TimeSeries series;
+};
+
+Simulation simulate(const PitchModel& model, const Schedule& schedule, const Tolerances& tol);
+
+struct CaptureWidth {
+  double incident_deep;    // W/m, ρ g² H² T / (32π)
+  double incident_finite;  // W/m, ρ g H² c_g / 8
+  double cwr_deep;
+  double cwr_finite;
+};
+CaptureWidth capture_width_regular(double P, double D, double H, double T, const Water& water);
+// Irregular: incident power ρ g Σ (a_i²/2) c_g(ω_i), deep water c_g = g / (2ω).
+CaptureWidth capture_width_irregular(double P, double D,
+                                     const std::vector<waves::WaveComponent>& components,
+                                     const Water& water);
+
+struct RegularOptions {
+  double ramp_periods = 3;       // excitation ramp
+  double transient_periods = 5;  // discarded after the ramp, at least; lengthened until the
+                                 // free-oscillation transient (linear decay rate σ = (B + C r²) /
+                                 // (2 (I + I_a))) has fallen by transient_decay
+  double transient_decay = 1e-3;
+  double max_transient_periods = 100;
+  double periods = 30;  // averaged
+  Tolerances tol{};     // max_step 0 -> T/10
+  bool allow_breaking = false;
+  bool record = false;
+  int samples_per_period = 50;
+};
+
+// A device in one regular wave: mean power for any C, counting evaluations.
+class RegularPowerProblem {
+ public:
+  // Throws wec::input::InputError for a wave past breaking (unless allowed) or a wave
+  // frequency outside the device's ω table.
+  RegularPowerProblem(const Device& device, const Fidelity& fidelity, double H, double T,
+                      const RegularOptions& options = {},
+                      std::shared_ptr<const RadiationStateSpace> memory = nullptr);
+  Simulation run(double C) const;
+  Schedule schedule(double C) const;  // the transient grows as C (the damping) falls
+  double power(double C) const { return run(C).mean_power; }
+  CaptureWidth capture_width(double P) const;
+  const LinearCoefficients& linear() const { return linear_; }
+  double H() const { return H_; }
+  double T() const { return T_; }
+  long evaluations() const { return evaluations_; }
+  const PitchModel& model() const { return *model_; }
+
+ private:
+  Device device_;
+  double H_, T_;
+  RegularOptions options_;
+  LinearCoefficients linear_;
+  std::unique_ptr<PitchModel> model_;
+  Schedule schedule_;
+  Tolerances tol_;
+  mutable long evaluations_ = 0;
+};
+
+}  // namespace wec::rom

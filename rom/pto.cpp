@@ -1,0 +1,29 @@
+#include "rom/pto.hpp"
+
+#include <cmath>
+
+namespace wec::rom {
+
+Pto::Pto(const PtoSpec& spec, const geometry::DeviceGeometry& geometry, double theta_eq,
+         bool linearised, double hydrostatic_stiffness)
+    : spec_(spec), geometry_(geometry), theta_eq_(theta_eq), linearised_(linearised) {
+  lever_eq_ = spec_.kind == PtoKind::Rotary ? 1.0 : geometry_.pto_lever(theta_eq_);
+  // automatic end-stop stiffness: 100 times the hydrostatic one, stiff but still resolvable
+  stop_k_ = spec_.end_stop_stiffness > 0 ? spec_.end_stop_stiffness
+                                         : 100.0 * std::abs(hydrostatic_stiffness);
+}
+
+double Pto::lever(double theta) const {
+  if (spec_.kind == PtoKind::Rotary || linearised_) return lever_eq_;
+  return geometry_.pto_lever(theta);
+}
+
+double Pto::end_stop_moment(double theta) const {
+  if (!spec_.end_stops) return 0.0;
+  const auto [lo, hi] = *spec_.end_stops;
+  if (theta > hi) return -stop_k_ * (theta - hi);
+  if (theta < lo) return -stop_k_ * (theta - lo);
+  return 0.0;
+}
+
+}  // namespace wec::rom

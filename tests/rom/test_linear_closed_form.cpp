@@ -1,0 +1,85 @@
+// The linear model level integrated by CVODE against the closed-form frequency response, and
+// NLopt's optimum against C_opt = sqrt(B² + (K/ω − ω(I + I_a))²) / r².
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "rom/linear_theory.hpp"
+#include "rom/optimise.hpp"
+#include "rom/power.hpp"
+#include "tests/rom/synthetic_device.hpp"
+
+namespace wec::rom {
+namespace {
+
+double phase_error(double a, double b) {
+  return std::abs(std::remainder(a - b, 2 * M_PI));
+}
+
+struct Case {
+  PtoKind kind;
+  double T;
+};
+
+class LinearClosedForm : public ::testing::TestWithParam<Case> {};
+
+TEST_P(LinearClosedForm, ResponseAmplitudeAndPhase) {
+  Device d = testing::synthetic_device();
+  d.pto.kind = GetParam().kind;
+  const double T = GetParam().T, H = 0.1;
+  const RegularPowerProblem p(d, Fidelity::parse("linear"), H, T);
+  const LinearCoefficients& lc = p.linear();
+  // away from the optimum too: a light and a heavy PTO
+  for (double f : {0.3, 1.0, 3.0}) {
+    const double C = f * linear_optimal_damping(lc);
+    const LinearResponse exact = linear_response(lc, 0.5 * H, C);
+    const Simulation s = p.run(C);
+    EXPECT_NEAR(s.amplitude / exact.amplitude, 1.0, 0.005) << "C = " << C;
+    // phase within 0.5% of a cycle... and, stricter, of the phase itself
+    EXPECT_LT(phase_error(s.phase, exact.phase), 0.005 * std::abs(exact.phase)) << "C = " << C;
+    EXPECT_NEAR(s.mean_power / exact.power, 1.0, 0.005) << "C = " << C;
+  }
+}
+
+TEST_P(LinearClosedForm, OptimumMatchesClosedForm) {
+  Device d = testing::synthetic_device();
+  d.pto.kind = GetParam().kind;
+  d.pto.stiffness = 2000.0;  // a PTO spring enters K
+  const double T = GetParam().T, H = 0.25;
+  const RegularPowerProblem p(d, Fidelity::parse("linear"), H, T);
+  const LinearCoefficients& lc = p.linear();
+  // the closed form written out here, not through linear_optimal_damping
+  const double w = 2 * M_PI / T;
+  const double x = lc.stiffness / w - w * (lc.inertia + lc.added_inertia);
+  const double C_exact = std::sqrt(lc.damping * lc.damping + x * x) / (lc.lever * lc.lever);
+  const double P_exact = linear_response(lc, 0.5 * H, C_exact).power;
+  OptimiseOptions o;
+  o.C_min = 1.0;  // a wide bracket, not centred on the answer
+  o.C_max = 1e8;
+  o.scan_points = 17;
+  const Optimum opt = optimise_damping([&](double C) { return p.power(C); }, o);
+  EXPECT_NEAR(opt.C_opt / C_exact, 1.0, 0.01);
+  EXPECT_NEAR(opt.P_opt / P_exact, 1.0, 0.005);
+  EXPECT_FALSE(opt.multimodal);
+  EXPECT_FALSE(opt.at_bound);
+  EXPECT_EQ(opt.evaluations, static_cast<int>(opt.evaluated.size()));
+  EXPECT_EQ(p.evaluations(), opt.evaluations);
+}
+
+INSTANTIATE_TEST_SUITE_P(Pto, LinearClosedForm,
+                         ::testing::Values(Case{PtoKind::Linear, 2.8}, Case{PtoKind::Linear, 1.7},
+                                           Case{PtoKind::Rotary, 2.8}));
+
+TEST(LinearTheory, RotaryOptimumIsLinearOptimumTimesLeverSquared) {
+  Device d = testing::synthetic_device();
+  const double w = 2 * M_PI / 2.8;
+  const LinearCoefficients lin = linearise(d, w);
+  d.pto.kind = PtoKind::Rotary;
+  const LinearCoefficients rot = linearise(d, w);
+  EXPECT_DOUBLE_EQ(rot.lever, 1.0);
+  EXPECT_NEAR(linear_optimal_damping(rot) / (linear_optimal_damping(lin) * lin.lever * lin.lever),
+              1.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace wec::rom
