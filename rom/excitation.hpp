@@ -29,6 +29,11 @@ class Excitation {
                               const std::vector<waves::WaveComponent>& components, double x0,
                               double ramp);
 
+  // Replaces the sums by cubic interpolation on a uniform grid over [0, t_end] (a sea of
+  // hundreds of components is then as cheap as one); dt should resolve the highest ω well
+  // (ω_max dt <= 0.2 keeps the interpolation error below 1e-5 of each component).
+  void tabulate(double t_end, double dt);
+
   double moment(double t) const;     // N·m, ramped
   double elevation(double t) const;  // m at the float, ramped
   // The frequency used for the constant-coefficient radiation level: the regular wave's ω,
@@ -42,6 +47,8 @@ class Excitation {
   std::vector<Harmonic> moment_, elevation_;
   Ramp ramp_;
   double omega_rep_ = 0.0;
+  double table_dt_ = 0.0;
+  std::vector<double> moment_table_, elevation_table_;  // ramped values on the grid
 };
 
 }  // namespace wec::rom

@@ -95,28 +95,36 @@ CaptureWidth capture_width_irregular(double P, double D,
   return c;
 }
 
-RegularPowerProblem::RegularPowerProblem(const Device& device, const Fidelity& fidelity, double H,
-                                         double T, const RegularOptions& options,
-                                         std::shared_ptr<const RadiationStateSpace> memory)
-    : device_(device), H_(H), T_(T), options_(options) {
+namespace {
+void check_wave(double H, double T, const Device& device, bool allow, const char* hname,
+                const char* tname) {
   if (!(H > 0) || !std::isfinite(H))
-    throw input::InputError(fmt::format("--H {}: wave height must be positive", H));
+    throw input::InputError(fmt::format("{} {}: wave height must be positive", hname, H));
   if (!(T > 0) || !std::isfinite(T))
-    throw input::InputError(fmt::format("--T {}: wave period must be positive", T));
+    throw input::InputError(fmt::format("{} {}: wave period must be positive", tname, T));
   try {
-    waves::check_breaking(H, T, device.water.depth, options.allow_breaking);
+    waves::check_breaking(H, T, device.water.depth, allow);
   } catch (const std::exception& e) {
     throw input::InputError(fmt::format(
-        "--H {:g} m at --T {:g} s (water.depth {:g} m): {} (pass --allow-breaking to insist)", H, T,
-        device.water.depth, e.what()));
+        "{} {:g} m at {} {:g} s (water.depth {:g} m): {} (pass --allow-breaking to insist)", hname,
+        H, tname, T, device.water.depth, e.what()));
   }
   const double w = 2 * std::numbers::pi / T;
   const auto& om = device.hydro.omega;
   if (!device.hydro.covers(w))
     throw input::InputError(fmt::format(
-        "--T {:g} s: wave frequency {:.4g} rad/s is outside the device's hydrodynamics.omega "
+        "{} {:g} s: wave frequency {:.4g} rad/s is outside the device's hydrodynamics.omega "
         "table [{:.4g}, {:.4g}] rad/s ({})",
-        T, w, om.front(), om.back(), device.source));
+        tname, T, w, om.front(), om.back(), device.source));
+}
+}  // namespace
+
+RegularPowerProblem::RegularPowerProblem(const Device& device, const Fidelity& fidelity, double H,
+                                         double T, const RegularOptions& options,
+                                         std::shared_ptr<const RadiationStateSpace> memory)
+    : device_(device), H_(H), T_(T), options_(options) {
+  check_wave(H, T, device, options.allow_breaking, "--H", "--T");
+  const double w = 2 * std::numbers::pi / T;
   linear_ = linearise(device, w);
   model_ = std::make_unique<PitchModel>(
       device, fidelity, Excitation::regular(device.hydro, H, T, options.ramp_periods * T),
@@ -153,6 +161,47 @@ Simulation RegularPowerProblem::run(double C) const {
 
 CaptureWidth RegularPowerProblem::capture_width(double P) const {
   return capture_width_regular(P, device_.diameter(), H_, T_, device_.water);
+}
+
+IrregularPowerProblem::IrregularPowerProblem(const Device& device, const Fidelity& fidelity,
+                                             double Hs, double Tp, const IrregularOptions& o,
+                                             std::shared_ptr<const RadiationStateSpace> memory)
+    : device_(device), Hs_(Hs), Tp_(Tp) {
+  check_wave(Hs, Tp, device, o.allow_breaking, "--Hs", "--Tp");
+  if (!(o.record_periods >= 1) || !(o.ramp_periods >= 0))
+    throw input::InputError("irregular record: record_periods must be >= 1, ramp_periods >= 0");
+  const double total = (o.ramp_periods + o.record_periods) * Tp;
+  // equal-width bins over [0.5, 4] ωp: the sea repeats after 2π/Δω = n Tp / 3.5
+  const double band = waves::irregular_band_high - waves::irregular_band_low;
+  const int n = o.components > 0
+                    ? o.components
+                    : std::max(64, static_cast<int>(std::ceil(1.05 * band * total / Tp)));
+  components_ =
+      waves::irregular_sea(Hs, Tp, o.gamma, device.water.depth, n, o.seed, device.water.gravity);
+  const double wp = 2 * std::numbers::pi / Tp;
+  linear_ = linearise(device, wp);
+  Excitation e = Excitation::irregular(device.hydro, components_, device.geometry.sphere_centre.x(),
+                                       o.ramp_periods * Tp);
+  // grid for the highest component (4 ωp): ω dt = 0.25, cubic error < 1e-3 of that (tiny)
+  // component, < 1e-5 near the peak
+  e.tabulate(total + Tp, 0.25 / (waves::irregular_band_high * wp));
+  model_ = std::make_unique<PitchModel>(device, fidelity, std::move(e), std::move(memory));
+  schedule_.average_from = o.ramp_periods * Tp;
+  schedule_.t_end = total;
+  schedule_.check_dt = Tp / std::max(1, o.samples_per_period);
+  schedule_.record = o.record;
+  tol_ = o.tol;
+  if (tol_.max_step <= 0) tol_.max_step = Tp / 10;
+}
+
+Simulation IrregularPowerProblem::run(double C) const {
+  ++evaluations_;
+  model_->set_damping(C);
+  return simulate(*model_, schedule_, tol_);
+}
+
+CaptureWidth IrregularPowerProblem::capture_width(double P) const {
+  return capture_width_irregular(P, device_.diameter(), components_, device_.water);
 }
 
 }  // namespace wec::rom

@@ -97,4 +97,43 @@ class RegularPowerProblem {
   mutable long evaluations_ = 0;
 };
 
+struct IrregularOptions {
+  double gamma = 3.3;           // JONSWAP peak enhancement; 1 = Pierson–Moskowitz
+  unsigned seed = 1;            // random phases
+  int components = 0;           // 0: enough that the sea does not repeat within the record
+  double ramp_periods = 5;      // Tp
+  double record_periods = 200;  // Tp averaged after the ramp
+  Tolerances tol{};             // max_step 0 -> Tp/10
+  bool allow_breaking = false;  // checked at (Hs, Tp) like a regular wave of height Hs
+  bool record = false;
+  int samples_per_period = 20;
+};
+
+// A device in an irregular sea (JONSWAP / Pierson–Moskowitz): mean power over the record.
+class IrregularPowerProblem {
+ public:
+  IrregularPowerProblem(const Device& device, const Fidelity& fidelity, double Hs, double Tp,
+                        const IrregularOptions& options = {},
+                        std::shared_ptr<const RadiationStateSpace> memory = nullptr);
+  Simulation run(double C) const;
+  double power(double C) const { return run(C).mean_power; }
+  CaptureWidth capture_width(double P) const;
+  const LinearCoefficients& linear() const { return linear_; }  // at the peak frequency
+  const std::vector<waves::WaveComponent>& components() const { return components_; }
+  double Hs() const { return Hs_; }
+  double Tp() const { return Tp_; }
+  long evaluations() const { return evaluations_; }
+  const PitchModel& model() const { return *model_; }
+
+ private:
+  Device device_;
+  double Hs_, Tp_;
+  std::vector<waves::WaveComponent> components_;
+  LinearCoefficients linear_;
+  std::unique_ptr<PitchModel> model_;
+  Schedule schedule_;
+  Tolerances tol_;
+  mutable long evaluations_ = 0;
+};
+
 }  // namespace wec::rom

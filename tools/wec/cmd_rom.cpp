@@ -1,4 +1,5 @@
 // wec optimise / sweep / power-matrix: the reduced-order pitch model (rom/) from the command line.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -6,6 +7,7 @@
 #include <fstream>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +17,8 @@
 #include "rom/linear_theory.hpp"
 #include "rom/optimise.hpp"
 #include "rom/power.hpp"
+#include "rom/power_matrix.hpp"
+#include "rom/sweep.hpp"
 #include "sph/input/parameter_dictionary.hpp"
 #include "tools/wec/commands.hpp"
 #include "tools/wec/json.hpp"
@@ -41,6 +45,9 @@ struct RomOptions {
 struct WaveOptions {
   std::string kind = "regular";
   double H = 0.25, T = 2.8;
+  double Hs = 0.25, Tp = 2.8, gamma = 3.3, record_periods = 200;
+  unsigned seed = 1;
+  int components = 0;
 };
 
 struct DampingOptions {
@@ -70,12 +77,41 @@ void add_rom_options(CLI::App* c, RomOptions& o) {
   c->add_flag("--quiet,-q", o.quiet, "print only the result line");
 }
 
+void add_irregular_options(CLI::App* c, WaveOptions& w, bool with_sea_state) {
+  if (with_sea_state) {
+    c->add_option("--Hs", w.Hs, "irregular sea: significant wave height, m")->capture_default_str();
+    c->add_option("--Tp", w.Tp, "irregular sea: peak period, s")->capture_default_str();
+  }
+  c->add_option("--gamma", w.gamma, "JONSWAP peak enhancement (1 = Pierson-Moskowitz)")
+      ->capture_default_str();
+  c->add_option("--seed", w.seed, "random phases")->capture_default_str();
+  c->add_option("--components", w.components, "wave components (0: no repeat within the record)")
+      ->capture_default_str();
+  c->add_option("--record-periods", w.record_periods, "irregular record after the ramp, Tp")
+      ->capture_default_str();
+}
+
 void add_wave_options(CLI::App* c, WaveOptions& w) {
   c->add_option("--wave", w.kind, "wave kind")
-      ->check(CLI::IsMember({"regular"}))
+      ->check(CLI::IsMember({"regular", "irregular"}))
       ->capture_default_str();
   c->add_option("--H", w.H, "regular wave height, m")->capture_default_str();
   c->add_option("--T", w.T, "regular wave period, s")->capture_default_str();
+  add_irregular_options(c, w, true);
+}
+
+rom::IrregularOptions irregular_options(const RomOptions& o, const WaveOptions& w) {
+  rom::IrregularOptions r;
+  r.gamma = w.gamma;
+  r.seed = w.seed;
+  r.components = w.components;
+  r.ramp_periods = o.ramp_periods;
+  r.record_periods = w.record_periods;
+  r.tol.rtol = o.rtol;
+  r.tol.atol = o.atol;
+  r.allow_breaking = o.allow_breaking;
+  if (!(w.gamma >= 1)) throw input::InputError("--gamma must be >= 1");
+  return r;
 }
 
 void add_damping_options(CLI::App* c, DampingOptions& d) {
@@ -171,22 +207,35 @@ void run_optimise(const RomOptions& o, const WaveOptions& w, const DampingOption
   const auto t0 = std::chrono::steady_clock::now();
   const Device device = load_device(o);
   const Fidelity fid = pick_fidelity(o, device);
-  const rom::RegularPowerProblem problem(device, fid, w.H, w.T, regular_options(o));
-  const auto& lin = problem.linear();
+  const bool regular = w.kind == "regular";
+  std::unique_ptr<rom::RegularPowerProblem> reg;
+  std::unique_ptr<rom::IrregularPowerProblem> irr;
+  if (regular)
+    reg = std::make_unique<rom::RegularPowerProblem>(device, fid, w.H, w.T, regular_options(o));
+  else
+    irr = std::make_unique<rom::IrregularPowerProblem>(device, fid, w.Hs, w.Tp,
+                                                       irregular_options(o, w));
+  auto power = [&](double C) { return regular ? reg->power(C) : irr->power(C); };
+  auto capture = [&](double P) { return regular ? reg->capture_width(P) : irr->capture_width(P); };
+  const auto& lin = regular ? reg->linear() : irr->linear();
   const double C_lin = rom::linear_optimal_damping(lin);
-  const rom::Optimum opt = rom::optimise_damping([&](double C) { return problem.power(C); },
-                                                 optimise_options(dopt, C_lin));
-  const rom::CaptureWidth cw = problem.capture_width(opt.P_opt);
+  const rom::Optimum opt = rom::optimise_damping(power, optimise_options(dopt, C_lin));
+  const rom::CaptureWidth cw = capture(opt.P_opt);
   const double r2 = lin.lever * lin.lever;
   const double wall = seconds_since(t0);
   const std::string u = pto_units(device);
-  const rom::LinearResponse lr = rom::linear_response(lin, 0.5 * w.H, C_lin);
+  const double H = regular ? w.H : w.Hs;
+  const rom::LinearResponse lr = rom::linear_response(lin, 0.5 * H, C_lin);
+  const std::string wave =
+      regular ? fmt::format("regular wave H = {:g} m, T = {:g} s", w.H, w.T)
+              : fmt::format("irregular sea Hs = {:g} m, Tp = {:g} s, gamma {:g}, seed {}, {} Tp",
+                            w.Hs, w.Tp, w.gamma, w.seed, w.record_periods);
 
   if (o.quiet) {
     fmt::print("C_opt {:.6g} {} P_opt {:.6g} W CWR {:.4f}\n", opt.C_opt, u, opt.P_opt, cw.cwr_deep);
   } else {
-    fmt::print("wec optimise: {} ({}), regular wave H = {:g} m, T = {:g} s, depth {:g} m\n",
-               device.source, fid.name(), w.H, w.T, device.water.depth);
+    fmt::print("wec optimise: {} ({}), {}, depth {:g} m\n", device.source, fid.name(), wave,
+               device.water.depth);
     fmt::print(
         "  C_opt       {:.5g} {}   ({:.5g} N·m·s/rad about the hinge; lever r = {:.4g} m/rad)\n",
         opt.C_opt, u, opt.C_opt * r2, lin.lever);
@@ -202,21 +251,33 @@ void run_optimise(const RomOptions& o, const WaveOptions& w, const DampingOption
         opt.global_evaluations, opt.local_evaluations, opt.method,
         opt.multimodal ? fmt::format("MULTI-MODAL: {} peaks", opt.peaks) : std::string("uni-modal"),
         opt.at_bound ? ", optimum AT THE BRACKET EDGE (widen --C-min/--C-max)" : "");
-    fmt::print(
-        "  linear theory C_opt {:.5g} {}, P {:.5g} W (closed form at theta_eq = {:.4g} rad)\n",
-        C_lin, u, lr.power, lin.theta_eq);
+    if (regular)
+      fmt::print(
+          "  linear theory C_opt {:.5g} {}, P {:.5g} W (closed form at theta_eq = {:.4g} rad)\n",
+          C_lin, u, lr.power, lin.theta_eq);
+    else
+      fmt::print("  linear theory C_opt at the peak frequency {:.5g} {} (bracket centre)\n", C_lin,
+                 u);
     fmt::print("  wall time   {:.3f} s\n", wall);
   }
   if (o.out.empty()) return;
   make_out_dir(o.out);
+  Json wj = Json::object();
+  wj.set("kind", w.kind).set("depth", device.water.depth);
+  if (regular) {
+    wj.set("H", w.H).set("T", w.T);
+  } else {
+    wj.set("Hs", w.Hs)
+        .set("Tp", w.Tp)
+        .set("gamma", w.gamma)
+        .set("seed", static_cast<long long>(w.seed))
+        .set("record_periods", w.record_periods)
+        .set("components", static_cast<long long>(irr->components().size()));
+  }
   Json j = Json::object();
   j.set("device", device.source)
       .set("fidelity", fid.name())
-      .set("wave", Json::object()
-                       .set("kind", "regular")
-                       .set("H", w.H)
-                       .set("T", w.T)
-                       .set("depth", device.water.depth))
+      .set("wave", wj)
       .set("pto_kind", device.pto.kind == rom::PtoKind::Rotary ? "rotary" : "linear")
       .set("pto_units", u)
       .set("C_opt", opt.C_opt)
@@ -238,20 +299,238 @@ void run_optimise(const RomOptions& o, const WaveOptions& w, const DampingOption
       .set("at_bound", opt.at_bound)
       .set("peak_C", opt.peak_C)
       .set("linear_C_opt", C_lin)
-      .set("linear_P_opt", lr.power)
       .set("theta_eq", lin.theta_eq)
       .set("wall_seconds", wall);
+  if (regular) j.set("linear_P_opt", lr.power);
   j.write(o.out + "/optimum.json");
   std::ofstream csv(o.out + "/power_curve.csv");
-  csv << "# wec optimise " << device.source << " --wave regular --H " << w.H << " --T " << w.T
-      << " (" << fid.name() << "): every evaluation, sorted by C\n";
+  csv << "# wec optimise " << device.source << ": " << wave << " (" << fid.name()
+      << "); every evaluation, sorted by C\n";
   csv << "C,C_rotational,P,cwr_deep,cwr_finite_depth\n";
   for (const auto& p : opt.evaluated) {
-    const auto c = problem.capture_width(p.P);
+    const auto c = capture(p.P);
     csv << fmt::format("{:.10g},{:.10g},{:.10g},{:.8g},{:.8g}\n", p.C, p.C * r2, p.P, c.cwr_deep,
                        c.cwr_finite);
   }
   if (!o.quiet) fmt::print("  wrote {}/optimum.json, {}/power_curve.csv\n", o.out, o.out);
+}
+
+// ---- wec sweep ----
+
+struct SweepCli {
+  std::string over = "C";
+  std::vector<double> values;
+  double from = 0, to = 0;
+  int n = 21;
+  bool log = false;
+  double C = 0;
+  bool scale_wave = false;
+};
+
+std::vector<double> sweep_values(const SweepCli& s, double default_from, double default_to,
+                                 bool default_log) {
+  if (!s.values.empty()) return s.values;
+  const double a = s.from > 0 ? s.from : default_from, b = s.to > 0 ? s.to : default_to;
+  const bool lg = s.log || (s.from <= 0 && s.to <= 0 && default_log);
+  if (!(a > 0) || !(b > a) || s.n < 2)
+    throw input::InputError(
+        fmt::format("--from {:g} --to {:g} --n {}: need 0 < from < to, n >= 2", a, b, s.n));
+  std::vector<double> v;
+  for (int i = 0; i < s.n; ++i) {
+    const double f = static_cast<double>(i) / (s.n - 1);
+    v.push_back(lg ? a * std::pow(b / a, f) : a + f * (b - a));
+  }
+  return v;
+}
+
+void run_sweep(const RomOptions& o, const WaveOptions& w, const DampingOptions& dopt,
+               const SweepCli& s) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Device device = load_device(o);
+  const Fidelity fid = pick_fidelity(o, device);
+  rom::SweepOptions so;
+  try {
+    so.variable = rom::parse_sweep_variable(s.over);
+  } catch (const std::invalid_argument& e) {
+    throw input::InputError(std::string("--over: ") + e.what());
+  }
+  so.H = w.H;
+  so.T = w.T;
+  so.C = s.C;
+  so.scale_wave = s.scale_wave;
+  so.regular = regular_options(o);
+  so.optimise = optimise_options(dopt, 1.0);
+  const double D0 = device.diameter();
+  switch (so.variable) {
+    case rom::SweepVariable::C: {
+      // default: two decades either side of the linear optimum
+      const rom::RegularPowerProblem p(device, fid, w.H, w.T, so.regular);
+      const double c = rom::linear_optimal_damping(p.linear());
+      so.values = sweep_values(s, c / 100, c * 100, true);
+      break;
+    }
+    case rom::SweepVariable::T:
+      so.values = sweep_values(s, 1.0, 6.0, false);
+      break;
+    case rom::SweepVariable::H:
+      so.values = sweep_values(s, 0.025, 0.5, false);
+      break;
+    case rom::SweepVariable::D:
+      so.values = sweep_values(s, D0, 10 * D0, true);
+      break;
+  }
+  const auto pts = rom::sweep(device, fid, so);
+  const double wall = seconds_since(t0);
+  const std::string u = pto_units(device);
+  const char* name = rom::sweep_variable_name(so.variable);
+  if (!o.quiet) {
+    fmt::print("wec sweep: {} ({}) over {}, {} points; H = {:g} m, T = {:g} s{}{}\n", device.source,
+               fid.name(), name, pts.size(), w.H, w.T,
+               so.C > 0 ? fmt::format(", C = {:g} {}", so.C, u) : std::string(""),
+               so.variable == rom::SweepVariable::D && so.scale_wave ? ", wave Froude-scaled" : "");
+    fmt::print("  {:>10} {:>8} {:>8} {:>8} {:>12} {:>12} {:>8} {:>8}\n", name, "H", "T", "D", "C",
+               "P (W)", "CWR", "CWR_fd");
+    for (const auto& p : pts) {
+      if (!p.error.empty()) {
+        fmt::print("  {:>10.5g}  refused: {}\n", p.value, p.error);
+        continue;
+      }
+      fmt::print("  {:>10.5g} {:>8.4g} {:>8.4g} {:>8.4g} {:>12.5g} {:>12.5g} {:>8.4f} {:>8.4f}{}\n",
+                 p.value, p.H, p.T, p.D, p.C, p.P, p.cwr_deep, p.cwr_finite,
+                 p.multimodal ? " multi-modal" : (p.at_bound ? " at bracket edge" : ""));
+    }
+    fmt::print("  wall time {:.3f} s\n", wall);
+  }
+  if (o.out.empty()) return;
+  make_out_dir(o.out);
+  std::ofstream csv(o.out + "/sweep.csv");
+  csv << "# wec sweep " << device.source << " --over " << name << " (" << fid.name() << ")\n";
+  csv << "value,H,T,D,C,C_rotational,P,cwr_deep,cwr_finite_depth,linear_C_opt,evaluations,"
+         "multimodal\n";
+  Json arr = Json::array();
+  for (const auto& p : pts) {
+    csv << fmt::format(
+        "{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.8g},{:.8g},{:.10g},{},{}\n",
+        p.value, p.H, p.T, p.D, p.C, p.C_rotational, p.P, p.cwr_deep, p.cwr_finite, p.linear_C_opt,
+        p.evaluations, p.multimodal ? 1 : 0);
+    Json q = Json::object();
+    q.set("value", p.value)
+        .set("H", p.H)
+        .set("T", p.T)
+        .set("D", p.D)
+        .set("C", p.C)
+        .set("C_rotational", p.C_rotational)
+        .set("P", p.P)
+        .set("cwr_deep", p.cwr_deep)
+        .set("cwr_finite_depth", p.cwr_finite)
+        .set("linear_C_opt", p.linear_C_opt)
+        .set("evaluations", p.evaluations)
+        .set("multimodal", p.multimodal)
+        .set("at_bound", p.at_bound)
+        .set("error", p.error);
+    arr.push(q);
+  }
+  Json j = Json::object();
+  j.set("device", device.source)
+      .set("fidelity", fid.name())
+      .set("over", std::string(name))
+      .set("pto_units", u)
+      .set("H", w.H)
+      .set("T", w.T)
+      .set("fixed_C", so.C)
+      .set("scale_wave", so.scale_wave)
+      .set("wall_seconds", wall)
+      .set("points", arr);
+  j.write(o.out + "/sweep.json");
+  if (!o.quiet) fmt::print("  wrote {}/sweep.json, {}/sweep.csv\n", o.out, o.out);
+}
+
+// ---- wec power-matrix ----
+
+struct MatrixCli {
+  std::vector<double> Hs, Tp;
+  std::string damping = "linear-optimum";
+  double C = 0;
+  std::string scatter;
+};
+
+void run_power_matrix(const RomOptions& o, const WaveOptions& w, const MatrixCli& mc) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Device device = load_device(o);
+  const Fidelity fid = pick_fidelity(o, device);
+  rom::PowerMatrixOptions po;
+  po.Hs = mc.Hs;
+  po.Tp = mc.Tp;
+  std::sort(po.Hs.begin(), po.Hs.end());
+  std::sort(po.Tp.begin(), po.Tp.end());
+  po.irregular = irregular_options(o, w);
+  if (mc.C > 0) {
+    po.damping = rom::MatrixDamping::Fixed;
+    po.C = mc.C;
+  } else if (mc.damping == "optimise") {
+    po.damping = rom::MatrixDamping::Optimise;
+  }
+  const auto scatter =
+      mc.scatter.empty() ? std::vector<rom::ScatterCell>{} : rom::read_scatter_table(mc.scatter);
+  const rom::PowerMatrix m = rom::power_matrix(device, fid, po);
+  std::optional<rom::AnnualEnergy> annual;
+  if (!scatter.empty()) annual = rom::annual_energy(m, scatter);
+  const double wall = seconds_since(t0);
+  const std::string u = pto_units(device);
+  const std::size_t nt = m.Tp.size();
+  if (!o.quiet) {
+    fmt::print(
+        "wec power-matrix: {} ({}), {} x {} sea states (JONSWAP gamma {:g}, {} Tp each), C: {}\n",
+        device.source, fid.name(), m.Hs.size(), nt, w.gamma, w.record_periods,
+        po.damping == rom::MatrixDamping::Fixed ? fmt::format("{:g} {}", po.C, u) : mc.damping);
+    fmt::print("  mean power (W); rows Hs (m), columns Tp (s)\n  {:>8}", "Hs\\Tp");
+    for (double t : m.Tp) fmt::print(" {:>9.4g}", t);
+    fmt::print("\n");
+    for (std::size_t i = 0; i < m.Hs.size(); ++i) {
+      fmt::print("  {:>8.4g}", m.Hs[i]);
+      for (std::size_t j = 0; j < nt; ++j)
+        fmt::print(" {:>9}", m.note[i * nt + j].empty() ? fmt::format("{:.4g}", m.at(i, j)) : "-");
+      fmt::print("\n");
+    }
+    for (std::size_t k = 0; k < m.note.size(); ++k)
+      if (!m.note[k].empty())
+        fmt::print("  Hs {:g} Tp {:g}: {}\n", m.Hs[k / nt], m.Tp[k % nt], m.note[k]);
+    if (annual)
+      fmt::print("  annual energy {:.5g} kWh over {:g} h (mean {:.4g} W) from {}\n",
+                 annual->energy_J / 3.6e6, annual->hours, annual->mean_power, mc.scatter);
+    fmt::print("  {} model evaluations, wall time {:.3f} s\n", m.evaluations, wall);
+  }
+  if (o.out.empty()) return;
+  make_out_dir(o.out);
+  std::ofstream csv(o.out + "/power_matrix.csv");
+  csv << "# wec power-matrix " << device.source << " (" << fid.name() << ")\n";
+  csv << "Hs,Tp,P,C,cwr_deep,cwr_finite_depth,incident_power_deep,note\n";
+  for (std::size_t k = 0; k < m.P.size(); ++k)
+    csv << fmt::format("{:.10g},{:.10g},{:.10g},{:.10g},{:.8g},{:.8g},{:.8g},\"{}\"\n",
+                       m.Hs[k / nt], m.Tp[k % nt], m.P[k], m.C[k], m.cwr_deep[k], m.cwr_finite[k],
+                       m.incident_deep[k], m.note[k]);
+  Json j = Json::object();
+  j.set("device", device.source)
+      .set("fidelity", fid.name())
+      .set("Hs", m.Hs)
+      .set("Tp", m.Tp)
+      .set("P", m.P)
+      .set("C", m.C)
+      .set("cwr_deep", m.cwr_deep)
+      .set("cwr_finite_depth", m.cwr_finite)
+      .set("pto_units", u)
+      .set("damping", po.damping == rom::MatrixDamping::Fixed ? "fixed" : mc.damping)
+      .set("gamma", w.gamma)
+      .set("seed", static_cast<long long>(w.seed))
+      .set("record_periods", w.record_periods)
+      .set("evaluations", static_cast<long long>(m.evaluations))
+      .set("wall_seconds", wall);
+  if (annual)
+    j.set("annual_energy_kWh", annual->energy_J / 3.6e6)
+        .set("scatter_hours", annual->hours)
+        .set("scatter", mc.scatter);
+  j.write(o.out + "/power_matrix.json");
+  if (!o.quiet) fmt::print("  wrote {}/power_matrix.json, {}/power_matrix.csv\n", o.out, o.out);
 }
 
 }  // namespace
@@ -267,6 +546,50 @@ void register_rom_commands(CLI::App& app) {
     add_wave_options(c, *w);
     add_damping_options(c, *d);
     c->callback([o, w, d] { guarded([&] { run_optimise(*o, *w, *d); }); });
+  }
+  {
+    auto o = std::make_shared<RomOptions>();
+    auto w = std::make_shared<WaveOptions>();
+    auto d = std::make_shared<DampingOptions>();
+    auto s = std::make_shared<SweepCli>();
+    CLI::App* c = app.add_subcommand(
+        "sweep", "regular-wave power over C, T, H or D (D: Froude-scaled device and depth)");
+    add_rom_options(c, *o);
+    c->add_option("--over", s->over, "swept variable")
+        ->check(CLI::IsMember({"C", "T", "H", "D"}))
+        ->capture_default_str();
+    c->add_option("--values", s->values, "values (comma-separated) of the swept variable")
+        ->delimiter(',');
+    c->add_option("--from", s->from, "first value (default per variable)");
+    c->add_option("--to", s->to, "last value");
+    c->add_option("--n", s->n, "number of values")->capture_default_str();
+    c->add_flag("--log", s->log, "log-spaced values (default for C and D)");
+    c->add_option("--C", s->C, "fixed C for T/H/D sweeps (default: optimise at every point)");
+    c->add_flag("--scale-wave", s->scale_wave, "D sweep: Froude-scale H and T with the device");
+    c->add_option("--H", w->H, "regular wave height, m")->capture_default_str();
+    c->add_option("--T", w->T, "regular wave period, s")->capture_default_str();
+    add_damping_options(c, *d);
+    c->callback([o, w, d, s] { guarded([&] { run_sweep(*o, *w, *d, *s); }); });
+  }
+  {
+    auto o = std::make_shared<RomOptions>();
+    auto w = std::make_shared<WaveOptions>();
+    auto m = std::make_shared<MatrixCli>();
+    CLI::App* c = app.add_subcommand(
+        "power-matrix", "mean power over irregular sea states Hs x Tp (OpenMP), annual energy");
+    add_rom_options(c, *o);
+    c->add_option("--Hs", m->Hs, "significant wave heights, m (comma-separated)")
+        ->required()
+        ->delimiter(',');
+    c->add_option("--Tp", m->Tp, "peak periods, s (comma-separated)")->required()->delimiter(',');
+    c->add_option("--damping", m->damping, "C per sea state")
+        ->check(CLI::IsMember({"linear-optimum", "optimise"}))
+        ->capture_default_str();
+    c->add_option("--C", m->C, "one fixed C for every sea state (overrides --damping)");
+    c->add_option("--scatter", m->scatter, "scatter table CSV 'Hs,Tp,hours' for the annual energy")
+        ->check(CLI::ExistingFile);
+    add_irregular_options(c, *w, false);
+    c->callback([o, w, m] { guarded([&] { run_power_matrix(*o, *w, *m); }); });
   }
 }
 

@@ -1,0 +1,54 @@
+#pragma once
+// Power matrix over irregular sea states (Hs × Tp; JONSWAP or Pierson–Moskowitz), OpenMP over
+// the sea states, and the annual energy from a scatter table of hours per sea state.
+#include <string>
+#include <vector>
+
+#include "rom/device_file.hpp"
+#include "rom/fidelity.hpp"
+#include "rom/power.hpp"
+
+namespace wec::rom {
+
+enum class MatrixDamping {
+  Fixed,          // one C for every sea state
+  LinearOptimum,  // the closed-form linear optimum at each Tp (regular wave at ωp)
+  Optimise        // NLopt at every sea state (costly: tens of evaluations each)
+};
+
+struct PowerMatrixOptions {
+  std::vector<double> Hs, Tp;
+  MatrixDamping damping = MatrixDamping::LinearOptimum;
+  double C = 0;  // for Fixed
+  IrregularOptions irregular{};
+  int optimise_scan_points = 9;
+};
+
+struct PowerMatrix {
+  std::vector<double> Hs, Tp;
+  // row-major: [i * Tp.size() + j] for Hs[i], Tp[j]
+  std::vector<double> P, C, cwr_deep, cwr_finite, incident_deep;
+  std::vector<std::string> note;  // non-empty: why the cell is empty (e.g. past breaking)
+  long evaluations = 0;
+  double at(std::size_t i, std::size_t j) const { return P[i * Tp.size() + j]; }
+};
+
+PowerMatrix power_matrix(const Device& device, const Fidelity& fidelity,
+                         const PowerMatrixOptions& options);
+
+struct ScatterCell {
+  double Hs, Tp, hours;  // hours per year in this sea state
+};
+// CSV with a header "Hs,Tp,hours" ('#' comment lines allowed). Throws input::InputError.
+std::vector<ScatterCell> read_scatter_table(const std::string& file);
+
+struct AnnualEnergy {
+  double energy_J = 0;    // Σ P(Hs, Tp) × hours × 3600
+  double hours = 0;       // Σ hours (8766 for a full year)
+  double mean_power = 0;  // energy / (hours × 3600), W
+};
+// P at each scatter cell by bilinear interpolation in the matrix; a cell outside the matrix or
+// on an empty matrix cell (with hours > 0) is an error naming the cell.
+AnnualEnergy annual_energy(const PowerMatrix& m, const std::vector<ScatterCell>& scatter);
+
+}  // namespace wec::rom
