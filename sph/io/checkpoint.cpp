@@ -66,11 +66,11 @@ Checkpoint read_checkpoint(const std::string& dir) {
   cp.time = h5::read_double_attribute(root, "time", path);
   cp.step = h5::read_integer_attribute(root, "step", path);
   h5::Handle reals = h5::open_group(file, "reals", path);
-  for (const std::string& name : h5::children(reals, path)) {
+  for (const std::string& name : h5::datasets_below(reals, path)) {
     cp.reals[name] = h5::read_doubles(reals, name, path + ": /reals");
   }
   h5::Handle integers = h5::open_group(file, "integers", path);
-  for (const std::string& name : h5::children(integers, path)) {
+  for (const std::string& name : h5::datasets_below(integers, path)) {
     cp.integers[name] = h5::read_integers(integers, name, path + ": /integers");
   }
   return cp;

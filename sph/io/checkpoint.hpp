@@ -10,6 +10,7 @@
 
 namespace wec::sph::io {
 
+// Array names may hold '/' ("body/tank/angle"): they become HDF5 groups on the way.
 struct Checkpoint {
   double time = 0;
   long long step = 0;

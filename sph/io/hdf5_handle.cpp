@@ -114,6 +114,22 @@ std::vector<std::string> children(hid_t group, const std::string& file) {
 }
 
 namespace {
+herr_t collect_dataset(hid_t, const char* name, const H5O_info_t* info, void* out) {
+  if (info->type == H5O_TYPE_DATASET)
+    static_cast<std::vector<std::string>*>(out)->emplace_back(name);
+  return 0;
+}
+}  // namespace
+
+std::vector<std::string> datasets_below(hid_t group, const std::string& file) {
+  std::vector<std::string> names;
+  check_status(
+      H5Ovisit2(group, H5_INDEX_NAME, H5_ITER_INC, collect_dataset, &names, H5O_INFO_BASIC),
+      file + ": cannot list datasets");
+  return names;
+}
+
+namespace {
 Handle scalar_space() {
   return check(H5Screate(H5S_SCALAR), "HDF5 dataspace");
 }
@@ -208,9 +224,11 @@ void write_typed(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_
                  std::size_t rows, std::size_t cols) {
   hsize_t dims[2] = {rows, cols};
   Handle space = check(H5Screate_simple(cols == 0 ? 1 : 2, dims, nullptr), "HDF5 dataspace");
-  Handle ds =
-      check(H5Dcreate2(loc, name.c_str(), file_type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-            "cannot create dataset '" + name + "'");
+  // a name with '/' (e.g. "body/tank") creates the groups on its path
+  Handle lcpl = check(H5Pcreate(H5P_LINK_CREATE), "HDF5 link property list");
+  check_status(H5Pset_create_intermediate_group(lcpl, 1), "HDF5 intermediate groups");
+  Handle ds = check(H5Dcreate2(loc, name.c_str(), file_type, space, lcpl, H5P_DEFAULT, H5P_DEFAULT),
+                    "cannot create dataset '" + name + "'");
   if (rows > 0) {
     check_status(H5Dwrite(ds, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data),
                  "cannot write dataset '" + name + "'");

@@ -64,6 +64,9 @@ Handle open_group(hid_t loc, const std::string& name, const std::string& file);
 // Child link names of a group, in creation order when tracked, by name otherwise.
 std::vector<std::string> children(hid_t group, const std::string& file);
 
+// Every dataset below a group, as paths relative to it ("a", "body/tank"), by name.
+std::vector<std::string> datasets_below(hid_t group, const std::string& file);
+
 // Attributes on any object (replace if present).
 void write_attribute(hid_t obj, const std::string& name, double value);
 void write_attribute(hid_t obj, const std::string& name, long long value);
@@ -72,7 +75,7 @@ double read_double_attribute(hid_t obj, const std::string& name, const std::stri
 long long read_integer_attribute(hid_t obj, const std::string& name, const std::string& where);
 std::string read_string_attribute(hid_t obj, const std::string& name, const std::string& where);
 
-// Fixed-size arrays: rows x cols (cols 0: 1-D of `rows`).
+// Fixed-size arrays: rows x cols (cols 0: 1-D of `rows`). A '/' in name creates the groups on it.
 void write_array(hid_t loc, const std::string& name, const double* data, std::size_t rows,
                  std::size_t cols = 0);
 void write_array(hid_t loc, const std::string& name, const int* data, std::size_t rows);

@@ -99,6 +99,10 @@ def run_wec(args, scene, dp, threads, end_time):
         m = re.search(r'(\d+)\s+steps', summary)
         steps = float(m.group(1)) if m else None
     particles = first(attrs, ['particles', 'n_particles', 'particle_count'])
+    if particles is None and snapshots:
+        import h5py
+        with h5py.File(os.path.join(out_dir, 'run.h5'), 'r') as f:
+            particles = float(len(f['snapshots'][snapshots[-1]]['density']))
     if particles is None:
         m = re.search(r'(\d+)\s+particles', summary)
         particles = float(m.group(1)) if m else None

@@ -98,6 +98,7 @@ def main():
     result = dict(code='pysph', dx=args.dx, particles=n, fluid=fluid.get_number_of_particles(),
                   steps=steps, t_end=app.solver.t, wall_s=solve,
                   pairs_per_step=pairs, neighbours_per_particle=pairs / n,
+                  pairs_per_step_without_self=pairs - fluid.get_number_of_particles(),
                   particle_steps_per_s=n * steps / solve, pairs_per_s=pairs * steps / solve)
     print('PYSPH_RESULT ' + json.dumps(result))
     sys.stdout.flush()

@@ -27,6 +27,9 @@ Checkpoint sample(long long step, std::size_t n) {
   cp.reals["empty"] = {};
   cp.reals["dt"] = {std::numeric_limits<double>::denorm_min()};
   cp.integers["kind"] = {0, 1, -2, std::numeric_limits<long long>::max(), step};
+  cp.reals["body/tank/angle"] = {0.25, -0.5};  // names with '/' become groups
+  cp.reals["body/float"] = {1.0};
+  cp.integers["output/counters/rows"] = {7};
   return cp;
 }
 
