@@ -1,0 +1,94 @@
+#include "sph/geometry/fill.hpp"
+
+#include <cmath>
+#include <functional>
+
+namespace wec::geometry {
+
+namespace {
+
+// Visit every lattice point inside the box `b` (ordered x fastest, then y, then z).
+void for_each_point(const Lattice& l, const Aabb& b,
+                    const std::function<void(const Eigen::Vector3d&)>& visit) {
+  if (!(l.dp > 0.0)) throw ShapeError("fill: lattice spacing dp must be positive");
+  if (l.dim != 2 && l.dim != 3) throw ShapeError("fill: lattice dimension must be 2 or 3");
+  if (b.empty()) return;
+  if (!b.lo.allFinite() || !b.hi.allFinite()) {
+    const bool y_unbounded = !std::isfinite(b.lo.y()) || !std::isfinite(b.hi.y());
+    const bool xz_finite = std::isfinite(b.lo.x()) && std::isfinite(b.hi.x()) &&
+                           std::isfinite(b.lo.z()) && std::isfinite(b.hi.z());
+    if (!(l.dim == 2 && y_unbounded && xz_finite))
+      throw ShapeError("fill: the shape is unbounded (a half-space outside an intersection?)");
+  }
+  auto range = [&](int axis, long& first, long& last) {
+    first = static_cast<long>(std::ceil((b.lo[axis] - l.origin[axis]) / l.dp));
+    last = static_cast<long>(std::floor((b.hi[axis] - l.origin[axis]) / l.dp));
+  };
+  long x0, x1, z0, z1, y0 = 0, y1 = 0;
+  range(0, x0, x1);
+  range(2, z0, z1);
+  if (l.dim == 3) range(1, y0, y1);
+  Eigen::Vector3d p = l.origin;
+  for (long k = z0; k <= z1; ++k) {
+    p.z() = l.origin.z() + k * l.dp;
+    for (long j = y0; j <= y1; ++j) {
+      p.y() = l.origin.y() + j * l.dp;
+      for (long i = x0; i <= x1; ++i) {
+        p.x() = l.origin.x() + i * l.dp;
+        visit(p);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+Lattice Lattice::centred(int dim, double dp) {
+  Lattice l;
+  l.dim = dim;
+  l.dp = dp;
+  l.origin = Eigen::Vector3d(dp / 2, dim == 3 ? dp / 2 : 0.0, dp / 2);
+  return l;
+}
+
+double Lattice::cell_volume() const {
+  return std::pow(dp, dim);
+}
+
+std::vector<Eigen::Vector3d> fill_solid(const Shape& shape, const Lattice& lattice) {
+  std::vector<Eigen::Vector3d> out;
+  for_each_point(lattice, shape.bounds(), [&](const Eigen::Vector3d& p) {
+    if (shape.sdf(p) < 0.0) out.push_back(p);
+  });
+  return out;
+}
+
+std::vector<Eigen::Vector3d> fill_shell(const Shape& shape, const Lattice& lattice,
+                                        double thickness) {
+  if (!(thickness > 0.0)) throw ShapeError("fill_shell: thickness must be positive");
+  std::vector<Eigen::Vector3d> out;
+  for_each_point(lattice, shape.bounds(), [&](const Eigen::Vector3d& p) {
+    const double d = shape.sdf(p);
+    if (d < 0.0 && d > -thickness) out.push_back(p);
+  });
+  return out;
+}
+
+std::vector<Eigen::Vector3d> fill_fluid(const Shape& region, const std::vector<ShapePtr>& solids,
+                                        const Lattice& lattice, double clearance) {
+  std::vector<Eigen::Vector3d> out;
+  for_each_point(lattice, region.bounds(), [&](const Eigen::Vector3d& p) {
+    if (region.sdf(p) >= 0.0) return;
+    for (const auto& s : solids)
+      if (s->sdf(p) < clearance) return;
+    out.push_back(p);
+  });
+  return out;
+}
+
+int boundary_layers(double h, double dp) {
+  if (!(h > 0.0) || !(dp > 0.0)) throw ShapeError("boundary_layers: h and dp must be positive");
+  return static_cast<int>(std::ceil(2.0 * h / dp - 1e-9));
+}
+
+}  // namespace wec::geometry

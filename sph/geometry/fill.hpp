@@ -1,0 +1,39 @@
+#pragma once
+// Particle generation on the dp lattice: lattice points origin + i·dp (i integer; in 2D only x
+// and z vary, y = origin.y). With the default origin dp/2 a box whose faces lie on multiples of
+// dp holds exactly (L/dp)^dim points, so volume = N dp^dim. Points inside a shape are those with
+// sdf < 0; a boundary (DBC) fill keeps only the points within `thickness` of the surface.
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "sph/geometry/shapes.hpp"
+
+namespace wec::geometry {
+
+struct Lattice {
+  int dim = 2;  // 2: (x, z) at y = origin.y; 3: (x, y, z)
+  double dp = 0.01;
+  Eigen::Vector3d origin = Eigen::Vector3d::Constant(0.005);
+  static Lattice centred(int dim, double dp);  // origin dp/2 in every direction (y = 0 in 2D)
+  double cell_volume() const;                  // dp^dim
+};
+
+// Every lattice point inside `shape`.
+std::vector<Eigen::Vector3d> fill_solid(const Shape& shape, const Lattice& lattice);
+
+// Lattice points inside `shape` no deeper than `thickness` below its surface (sdf in
+// (-thickness, 0)): the layers of boundary particles that dynamic boundary conditions need.
+std::vector<Eigen::Vector3d> fill_shell(const Shape& shape, const Lattice& lattice,
+                                        double thickness);
+
+// Lattice points inside `region` whose distance from every solid is at least `clearance`
+// (sdf >= clearance): fluid regions minus solids. clearance 0 on the solids' own lattice leaves
+// no gap and no overlap.
+std::vector<Eigen::Vector3d> fill_fluid(const Shape& region, const std::vector<ShapePtr>& solids,
+                                        const Lattice& lattice, double clearance = 0.0);
+
+// Number of boundary layers a DBC wall needs so that the kernel support 2h is covered.
+int boundary_layers(double h, double dp);
+
+}  // namespace wec::geometry
