@@ -1,4 +1,5 @@
 #include "calibration/free_decay_fit.hpp"
+#include "calibration/tabulated_function.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -100,4 +101,19 @@ TEST(FreeDecayFit, UnusableRecordsAreRefused) {
   mismatched.theta.pop_back();
   EXPECT_THROW(fit_free_decay(std::vector{mismatched}, body), CalibrationError);
   EXPECT_THROW(fit_free_decay(std::vector<DecayRecord>{}, body), CalibrationError);
+}
+
+TEST(TabulatedFunction, CubicHermiteIsFourthOrderAndFallsBackOutside) {
+  const auto f = [](double x) { return std::sin(3 * x) + 0.1 * x * x * x; };
+  std::vector<double> err;
+  for (int n : {101, 201}) {
+    const TabulatedFunction t(f, -0.5, 0.7, n);
+    double e = 0;
+    for (double x = -0.5; x <= 0.7; x += 0.00137) e = std::max(e, std::abs(t(x) - f(x)));
+    err.push_back(e);
+    EXPECT_EQ(t(0.9), f(0.9));  // outside the grid: the function itself
+  }
+  EXPECT_LT(err[0], 1e-7);
+  EXPECT_LT(err[1], err[0] / 10);  // 16x for fourth order
+  EXPECT_THROW(TabulatedFunction(f, 1.0, 0.0, 10), CalibrationError);
 }
