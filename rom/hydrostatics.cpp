@@ -44,14 +44,13 @@ const TanhSinh& tanh_sinh() {
   return rule;
 }
 
-void require_unit_range(double R, double d) {
+void require_radius(double R) {
   if (!(R > 0.0)) throw HydrostaticsError(fmt::format("hydrostatics: radius {} must be > 0", R));
-  (void)d;
 }
 }  // namespace
 
 double cap_volume(double R, double d) {
-  require_unit_range(R, d);
+  require_radius(R);
   const double h = std::clamp(R - d, 0.0, 2.0 * R);
   return pi * h * h * (3.0 * R - h) / 3.0;
 }
@@ -63,7 +62,7 @@ double cap_centroid_depth(double R, double d) {
 }
 
 double segment_area(double R, double d) {
-  require_unit_range(R, d);
+  require_radius(R);
   const double dc = std::clamp(d, -R, R);
   return R * R * std::acos(dc / R) - dc * std::sqrt(R * R - dc * dc);
 }
