@@ -1,5 +1,6 @@
 #include "rom/sweep.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -63,6 +64,7 @@ std::vector<SweepPoint> sweep(const Device& device, const Fidelity& fidelity,
       const RegularPowerProblem p(dev, fidelity, pt.H, pt.T, o.regular, memory);
       const double r2 = p.linear().lever * p.linear().lever;
       pt.linear_C_opt = linear_optimal_damping(p.linear());
+      const auto t0 = std::chrono::steady_clock::now();
       if (o.variable == SweepVariable::C || o.C > 0) {
         pt.C = o.variable == SweepVariable::C ? pt.value : o.C;
         pt.P = p.power(pt.C);
@@ -77,6 +79,7 @@ std::vector<SweepPoint> sweep(const Device& device, const Fidelity& fidelity,
         pt.multimodal = opt.multimodal;
         pt.at_bound = opt.at_bound;
       }
+      pt.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       pt.C_rotational = pt.C * r2;
       const CaptureWidth cw = p.capture_width(pt.P);
       pt.cwr_deep = cw.cwr_deep;

@@ -38,6 +38,7 @@ struct SweepPoint {
   double cwr_deep = 0, cwr_finite = 0;
   double linear_C_opt = 0;
   int evaluations = 0;
+  double seconds = 0;  // wall time of this point's evaluation(s), excluding model set-up
   bool multimodal = false, at_bound = false;
   std::string error;  // non-empty: this point was refused (e.g. past breaking); others still run
 };

@@ -219,7 +219,9 @@ void run_optimise(const RomOptions& o, const WaveOptions& w, const DampingOption
   auto capture = [&](double P) { return regular ? reg->capture_width(P) : irr->capture_width(P); };
   const auto& lin = regular ? reg->linear() : irr->linear();
   const double C_lin = rom::linear_optimal_damping(lin);
+  const auto t_opt = std::chrono::steady_clock::now();
   const rom::Optimum opt = rom::optimise_damping(power, optimise_options(dopt, C_lin));
+  const double optimise_seconds = seconds_since(t_opt);
   const rom::CaptureWidth cw = capture(opt.P_opt);
   const double r2 = lin.lever * lin.lever;
   const double wall = seconds_since(t0);
@@ -300,6 +302,7 @@ void run_optimise(const RomOptions& o, const WaveOptions& w, const DampingOption
       .set("peak_C", opt.peak_C)
       .set("linear_C_opt", C_lin)
       .set("theta_eq", lin.theta_eq)
+      .set("optimise_seconds", optimise_seconds)
       .set("wall_seconds", wall);
   if (regular) j.set("linear_P_opt", lr.power);
   j.write(o.out + "/optimum.json");
@@ -425,6 +428,7 @@ void run_sweep(const RomOptions& o, const WaveOptions& w, const DampingOptions& 
         .set("cwr_finite_depth", p.cwr_finite)
         .set("linear_C_opt", p.linear_C_opt)
         .set("evaluations", p.evaluations)
+        .set("seconds", p.seconds)
         .set("multimodal", p.multimodal)
         .set("at_bound", p.at_bound)
         .set("error", p.error);
