@@ -3,32 +3,19 @@
 
 Usage: /usr/bin/python3 tools/plot_power_curve.py DIR [--output FILE.png]
 """
-import argparse
-import csv
 import json
 import os
 
-import matplotlib
+import numpy as np
+from rom_plot_common import parse_args, read_csv, save
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-
-def read_csv(path):
-    """Columns of a CSV with '#' comment lines and one header line, as float arrays."""
-    with open(path) as f:
-        rows = [r for r in csv.reader(line for line in f if not line.startswith("#"))]
-    header, body = rows[0], rows[1:]
-    return {h: np.array([float(r[i]) for r in body]) for i, h in enumerate(header)}
+import matplotlib.pyplot as plt  # noqa: E402  (after rom_plot_common selects Agg)
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("dir", help="output directory of `wec optimise --out DIR`")
-    ap.add_argument("--output", help="PNG file (default DIR/power_curve.png)")
-    a = ap.parse_args()
-    data = read_csv(os.path.join(a.dir, "power_curve.csv"))
+    a = parse_args(__doc__, "optimise")
+    rows = read_csv(os.path.join(a.dir, "power_curve.csv"))
+    data = {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
     with open(os.path.join(a.dir, "optimum.json")) as f:
         opt = json.load(f)
     order = np.argsort(data["C"])
@@ -49,10 +36,7 @@ def main():
     ax.set_ylabel("mean absorbed power P (W)")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    out = a.output or os.path.join(a.dir, "power_curve.png")
-    fig.savefig(out, dpi=120)
-    print("wrote", out)
+    save(fig, a, "power_curve.png")
 
 
 if __name__ == "__main__":

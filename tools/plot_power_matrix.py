@@ -3,29 +3,23 @@
 
 Usage: /usr/bin/python3 tools/plot_power_matrix.py DIR [--output FILE.png]
 """
-import argparse
 import json
 import os
 
-import matplotlib
+import numpy as np
+from rom_plot_common import parse_args, save
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt  # noqa: E402  (after rom_plot_common selects Agg)
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("dir", help="output directory of `wec power-matrix --out DIR`")
-    ap.add_argument("--output", help="PNG file (default DIR/power_matrix.png)")
-    a = ap.parse_args()
+    a = parse_args(__doc__, "power-matrix")
     with open(os.path.join(a.dir, "power_matrix.json")) as f:
         m = json.load(f)
     Hs, Tp = np.array(m["Hs"]), np.array(m["Tp"])
     P = np.array([np.nan if v is None else v for v in m["P"]]).reshape(len(Hs), len(Tp))
     fig, ax = plt.subplots(figsize=(7, 5))
-    im = ax.imshow(P, origin="lower", aspect="auto", cmap="viridis",
-                   extent=None)
+    im = ax.imshow(P, origin="lower", aspect="auto", cmap="viridis")
     ax.set_xticks(range(len(Tp)), ["{:.3g}".format(t) for t in Tp], fontsize=7)
     ax.set_yticks(range(len(Hs)), ["{:.3g}".format(h) for h in Hs], fontsize=7)
     for i in range(len(Hs)):
@@ -42,10 +36,7 @@ def main():
     if "annual_energy_kWh" in m:
         title += ", annual energy {:.4g} kWh".format(m["annual_energy_kWh"])
     ax.set_title(title, fontsize=9)
-    fig.tight_layout()
-    out = a.output or os.path.join(a.dir, "power_matrix.png")
-    fig.savefig(out, dpi=120)
-    print("wrote", out)
+    save(fig, a, "power_matrix.png")
 
 
 if __name__ == "__main__":

@@ -3,35 +3,23 @@
 
 Usage: /usr/bin/python3 tools/plot_sweep.py DIR [--output FILE.png]
 """
-import argparse
-import csv
 import json
 import math
 import os
 
-import matplotlib
+from rom_plot_common import parse_args, read_csv, save
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.pyplot as plt  # noqa: E402  (after rom_plot_common selects Agg)
 
 UNITS = {"T": "s", "H": "m", "D": "m"}
 
 
-def read_csv(path):
-    """Rows of a CSV with '#' comment lines and one header line, as dicts of floats."""
-    with open(path) as f:
-        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
-    return [{k: float(v) for k, v in r.items()} for r in rows]
-
-
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("dir", help="output directory of `wec sweep --out DIR`")
-    ap.add_argument("--output", help="PNG file (default DIR/sweep.png)")
-    a = ap.parse_args()
+    a = parse_args(__doc__, "sweep")
     with open(os.path.join(a.dir, "sweep.json")) as f:
         meta = json.load(f)
-    rows = [r for r in read_csv(os.path.join(a.dir, "sweep.csv")) if math.isfinite(r["P"])]
+    rows = [{k: float(v) for k, v in r.items()} for r in read_csv(os.path.join(a.dir, "sweep.csv"))]
+    rows = [r for r in rows if math.isfinite(r["P"])]
     var = meta["over"]
     x = [r["value"] for r in rows]
     unit = meta["pto_units"] if var == "C" else UNITS[var]
@@ -55,10 +43,7 @@ def main():
     ax1.set_title("{} — {}: sweep over {}\nH = {} m, T = {} s {}".format(
         os.path.basename(meta["device"]), meta["fidelity"], var, meta["H"], meta["T"], damping),
         fontsize=9)
-    fig.tight_layout()
-    out = a.output or os.path.join(a.dir, "sweep.png")
-    fig.savefig(out, dpi=120)
-    print("wrote", out)
+    save(fig, a, "sweep.png")
 
 
 if __name__ == "__main__":

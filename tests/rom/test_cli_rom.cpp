@@ -57,6 +57,32 @@ TEST_F(CliRom, OptimisePrintsTheOptimumAndWritesResults) {
   EXPECT_NE(json.find("\"cwr_finite_depth\""), std::string::npos);
   const std::string csv = slurp(dir_ / "res" / "power_curve.csv");
   EXPECT_NE(csv.find("C,C_rotational,P"), std::string::npos);
+  // the P(C) plot of the README's main job
+  const std::string plot = "/usr/bin/python3 " + std::string(WECSPH_SOURCE_DIR) +
+                           "/tools/plot_power_curve.py " + (dir_ / "res").string() + " >" +
+                           (dir_ / "plot.log").string() + " 2>&1";
+  EXPECT_EQ(std::system(plot.c_str()), 0) << slurp(dir_ / "plot.log");
+  EXPECT_GT(fs::file_size(dir_ / "res" / "power_curve.png"), 1000u);
+}
+
+TEST_F(CliRom, SweepAndPowerMatrixWriteResultsAndPlot) {
+  const std::string dev = (dir_ / "device.toml").string();
+  WecRun r =
+      wec("sweep " + dev + " --over T --values 2.0,2.8 --out " + (dir_ / "sw").string(), dir_);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(slurp(dir_ / "sw" / "sweep.json").find("\"points\""), std::string::npos);
+  r = wec("power-matrix " + dev + " --Hs 0.1,0.2 --Tp 2.5 --record-periods 20 --out " +
+              (dir_ / "pm").string(),
+          dir_);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(slurp(dir_ / "pm" / "power_matrix.csv").find("Hs,Tp,P"), std::string::npos);
+  for (const char* script : {"plot_sweep.py sw", "plot_power_matrix.py pm"}) {
+    const std::string cmd = "cd " + dir_.string() + " && /usr/bin/python3 " +
+                            std::string(WECSPH_SOURCE_DIR) + "/tools/" + script + " >plot.log 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << script << ": " << slurp(dir_ / "plot.log");
+  }
+  EXPECT_TRUE(fs::exists(dir_ / "sw" / "sweep.png"));
+  EXPECT_TRUE(fs::exists(dir_ / "pm" / "power_matrix.png"));
 }
 
 TEST_F(CliRom, BadInputExitsTwoNamingTheKey) {
