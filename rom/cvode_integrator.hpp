@@ -24,8 +24,8 @@ class OdeSystem {
 };
 
 struct Tolerances {
-  double rtol = 1e-6;
-  double atol = 1e-8;
+  double rtol = 1e-5;
+  double atol = 1e-7;
   double max_step = 0.0;  // s; 0 = no limit
   long max_steps = 200000;
 };

@@ -69,42 +69,26 @@ std::vector<double> sample(const std::vector<Harmonic>& hs, std::size_t n, doubl
   return v;
 }
 
-// Catmull-Rom cubic through the grid values
-double interpolate(const std::vector<double>& v, double dt, double t) {
-  const double x = t / dt;
-  const auto n = static_cast<long>(v.size());
-  const long i = static_cast<long>(std::floor(x));
-  if (i < 0) return v.front();
-  if (i >= n - 1) return v.back();
-  const double f = x - static_cast<double>(i);
-  const double p0 = v[static_cast<std::size_t>(std::max(i - 1, 0L))];
-  const double p1 = v[static_cast<std::size_t>(i)];
-  const double p2 = v[static_cast<std::size_t>(i + 1)];
-  const double p3 = v[static_cast<std::size_t>(std::min(i + 2, n - 1))];
-  return p1 +
-         0.5 * f * (p2 - p0 + f * (2 * p0 - 5 * p1 + 4 * p2 - p3 + f * (3 * (p1 - p2) + p3 - p0)));
-}
 }  // namespace
 
 void Excitation::tabulate(double t_end, double dt) {
   const auto n = static_cast<std::size_t>(std::ceil(t_end / dt)) + 3;
-  moment_table_ = sample(moment_, n, dt);
-  elevation_table_ = sample(elevation_, n, dt);
+  moment_table_ = UniformTable(0.0, dt, sample(moment_, n, dt));
+  elevation_table_ = UniformTable(0.0, dt, sample(elevation_, n, dt));
   for (std::size_t i = 0; i < n; ++i) {
     const double r = ramp_.value(dt * static_cast<double>(i));
-    moment_table_[i] *= r;
-    elevation_table_[i] *= r;
+    moment_table_.values()[i] *= r;
+    elevation_table_.values()[i] *= r;
   }
-  table_dt_ = dt;
 }
 
 double Excitation::moment(double t) const {
-  if (table_dt_ > 0) return interpolate(moment_table_, table_dt_, t);
+  if (!moment_table_.empty()) return moment_table_(t);
   return ramp_.value(t) * sum(moment_, t);
 }
 
 double Excitation::elevation(double t) const {
-  if (table_dt_ > 0) return interpolate(elevation_table_, table_dt_, t);
+  if (!elevation_table_.empty()) return elevation_table_(t);
   return ramp_.value(t) * sum(elevation_, t);
 }
 

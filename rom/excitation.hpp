@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "rom/device_file.hpp"
+#include "rom/uniform_table.hpp"
 #include "sph/waves/wave_theory.hpp"
 
 namespace wec::rom {
@@ -47,8 +48,7 @@ class Excitation {
   std::vector<Harmonic> moment_, elevation_;
   Ramp ramp_;
   double omega_rep_ = 0.0;
-  double table_dt_ = 0.0;
-  std::vector<double> moment_table_, elevation_table_;  // ramped values on the grid
+  UniformTable moment_table_, elevation_table_;  // ramped values on a grid (irregular seas)
 };
 
 }  // namespace wec::rom

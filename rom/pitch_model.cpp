@@ -14,6 +14,17 @@ PitchModel::PitchModel(const Device& device, const Fidelity& fidelity, Excitatio
       K_(hydrostatics_.stiffness(theta_eq_)),
       dM_deta_(0.0),
       pto_(device.pto, device.geometry, theta_eq_, !fidelity.nonlinear_hydrostatics, K_) {
+  if (fidelity_.nonlinear_hydrostatics) {
+    // the exact moment costs microseconds (slice integrals when the water line crosses the
+    // cylinder): tabulate it over θ_eq ± 0.8 rad at 5e-4 rad, where the interpolation error is
+    // far below the nonlinearity the model is there to capture (tests: → linear as H → 0)
+    const double span = 0.8, dtheta = 5e-4;
+    const auto n = static_cast<std::size_t>(2 * span / dtheta) + 1;
+    std::vector<double> v(n);
+    for (std::size_t i = 0; i < n; ++i)
+      v[i] = hydrostatics_.moment(theta_eq_ - span + dtheta * static_cast<double>(i), 0.0);
+    still_water_moment_ = UniformTable(theta_eq_ - span, dtheta, std::move(v));
+  }
   if (fidelity_.nonlinear_froude_krylov) {
     // the linear part of the Froude–Krylov moment is already in X(ω); remove it from the
     // nonlinear one so only the nonlinear remainder is added
@@ -31,6 +42,11 @@ PitchModel::PitchModel(const Device& device, const Fidelity& fidelity, Excitatio
   dynamic_states_ = 2 + (memory_ && fidelity_.radiation_memory ? memory_->states() : 0);
 }
 
+double PitchModel::still_water_moment(double theta) const {
+  return still_water_moment_.contains(theta) ? still_water_moment_(theta)
+                                             : hydrostatics_.moment(theta, 0.0);
+}
+
 std::vector<double> PitchModel::initial_state() const {
   std::vector<double> y(size(), 0.0);
   y[0] = theta_eq_;
@@ -40,8 +56,8 @@ std::vector<double> PitchModel::initial_state() const {
 Moments PitchModel::moments(double t, const double* y) const {
   const double theta = y[0], w = y[1];
   Moments m;
-  m.hydrostatic = fidelity_.nonlinear_hydrostatics ? hydrostatics_.moment(theta, 0.0)
-                                                   : -K_ * (theta - theta_eq_);
+  m.hydrostatic =
+      fidelity_.nonlinear_hydrostatics ? still_water_moment(theta) : -K_ * (theta - theta_eq_);
   m.excitation = excitation_.moment(t);
   if (fidelity_.nonlinear_froude_krylov) {
     const double eta = excitation_.elevation(t);

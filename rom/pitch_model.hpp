@@ -16,6 +16,7 @@
 #include "rom/hydrostatics.hpp"
 #include "rom/pto.hpp"
 #include "rom/radiation.hpp"
+#include "rom/uniform_table.hpp"
 
 namespace wec::rom {
 
@@ -54,6 +55,7 @@ class PitchModel : public OdeSystem {
   std::size_t accumulator(Accumulator a) const { return dynamic_states_ + a; }
 
   double theta_eq() const { return theta_eq_; }
+  double still_water_moment(double theta) const;  // tabulated M_hs(θ, 0)
   double hydrostatic_stiffness() const { return K_; }
   double total_inertia() const { return inertia_; }
   const Fidelity& fidelity() const { return fidelity_; }
@@ -67,6 +69,7 @@ class PitchModel : public OdeSystem {
   Fidelity fidelity_;
   Excitation excitation_;
   Hydrostatics hydrostatics_;
+  UniformTable still_water_moment_;  // M_hs(θ) tabulated around θ_eq (exact call outside)
   double theta_eq_, K_, dM_deta_;
   Pto pto_;
   std::shared_ptr<const RadiationStateSpace> memory_;

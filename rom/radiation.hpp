@@ -39,7 +39,7 @@ struct RadiationStateSpace {
 };
 
 // Fits with 1..max_sections sections, stopping at the first whose max_error <= target.
-RadiationStateSpace fit_radiation(const HydroTables& tables, int max_sections = 4,
+RadiationStateSpace fit_radiation(const HydroTables& tables, int max_sections = 6,
                                   double target = 0.02);
 
 }  // namespace wec::rom

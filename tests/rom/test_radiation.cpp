@@ -28,6 +28,16 @@ TEST(RadiationMemory, ReproducesTheDampingTable) {
   EXPECT_NE(ss.describe().find("fit error"), std::string::npos);
 }
 
+TEST(RadiationMemory, ReproducesTheShippedDeviceWithinFivePercent) {
+  const Device d =
+      read_device_file(std::string(WECSPH_SOURCE_DIR) + "/cases/wavestar_1to10.linear-theory.toml");
+  const RadiationStateSpace ss = fit_radiation(d.hydro);
+  std::printf("%s\n", ss.describe().c_str());
+  EXPECT_LT(ss.max_error, 0.05);      // of max B, over the whole band
+  EXPECT_LT(ss.max_rel_error, 0.05);  // of B itself, where B >= 10% of max
+  for (const auto& s : ss.sections) EXPECT_GT(s.zeta * s.omega, 0);
+}
+
 TEST(RadiationMemory, StableAndDecaying) {
   const Device d = testing::synthetic_device();
   const RadiationStateSpace ss = fit_radiation(d.hydro);

@@ -36,7 +36,7 @@ struct RomOptions {
   std::vector<std::string> sets;
   std::string fidelity;  // empty: the device file's [model] fidelity
   std::string out;
-  double rtol = 1e-6, atol = 1e-8;
+  double rtol = 1e-5, atol = 1e-7;
   double ramp_periods = 3, transient_periods = 5, periods = 30;
   bool allow_breaking = false;
   bool quiet = false;
@@ -260,6 +260,9 @@ void run_optimise(const RomOptions& o, const WaveOptions& w, const DampingOption
     else
       fmt::print("  linear theory C_opt at the peak frequency {:.5g} {} (bracket centre)\n", C_lin,
                  u);
+    if (fid.radiation_memory)
+      fmt::print("  radiation   {}\n",
+                 (regular ? reg->model() : irr->model()).memory()->describe());
     fmt::print("  wall time   {:.3f} s\n", wall);
   }
   if (o.out.empty()) return;
