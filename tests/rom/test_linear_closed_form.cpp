@@ -83,3 +83,25 @@ TEST(LinearTheory, RotaryOptimumIsLinearOptimumTimesLeverSquared) {
 
 }  // namespace
 }  // namespace wec::rom
+
+namespace wec::rom {
+namespace {
+
+// The README's main job at the linear level: NLopt on the shipped device file against the
+// closed form, with the default (linear-optimum-centred) bracket the CLI uses.
+TEST(LinearClosedForm, ShippedDeviceOptimum) {
+  const Device d =
+      read_device_file(std::string(WECSPH_SOURCE_DIR) + "/cases/wavestar_1to10.linear-theory.toml");
+  const RegularPowerProblem p(d, Fidelity::parse("linear"), 0.25, 2.8);
+  const double C_exact = linear_optimal_damping(p.linear());
+  OptimiseOptions o;
+  o.centre = C_exact * 3.7;  // off-centre on purpose
+  o.decades = 2;
+  const Optimum opt = optimise_damping([&](double C) { return p.power(C); }, o);
+  EXPECT_NEAR(opt.C_opt / C_exact, 1.0, 0.01);
+  EXPECT_NEAR(opt.P_opt / linear_response(p.linear(), 0.125, C_exact).power, 1.0, 0.005);
+  EXPECT_FALSE(opt.multimodal);
+}
+
+}  // namespace
+}  // namespace wec::rom
