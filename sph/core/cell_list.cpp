@@ -1,0 +1,53 @@
+#include "sph/core/cell_list.hpp"
+
+#include "sph/core/parallel.hpp"
+
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace wec::sph {
+
+template <int Dim>
+CellList<Dim>::CellList(const std::array<double, Dim>& lower, const std::array<double, Dim>& upper,
+                        double min_cell_size) {
+  if (!(min_cell_size > 0.0)) throw std::invalid_argument("CellList: cell size must be positive");
+  // A hair larger than the support, so rounding in (x - lower)/size can never put two points
+  // closer than the support more than one cell apart.
+  const double size = min_cell_size * (1.0 + 1e-12);
+  inv_cell_ = 1.0 / size;
+  lower_ = lower;
+  std::size_t cells = 1;
+  for (int d = 0; d < Dim; ++d) {
+    const double extent = std::max(upper[d] - lower[d], 0.0);
+    count_[d] = std::max(1, static_cast<int>(std::ceil(extent * inv_cell_)));
+    cells *= static_cast<std::size_t>(count_[d]);
+  }
+  if (cells > (std::size_t{1} << 31))
+    throw std::invalid_argument(fmt::format("CellList: {} cells is too many", cells));
+  begin_.assign(cells + 1, 0);
+}
+
+template <int Dim>
+void CellList<Dim>::build(const double* position, std::size_t n, std::vector<std::size_t>& order) {
+  // find each point's cell
+  key_.resize(n);
+#pragma omp parallel for schedule(static) if (n > static_cast <std::size_t>(kParallelMin))
+  for (std::size_t i = 0; i < n; ++i)
+    key_[i] = static_cast<std::uint32_t>(linear(cell_of(position + i * Dim)));
+  // counting sort, stable (keeps the previous order inside a cell, so the result is deterministic)
+  std::fill(begin_.begin(), begin_.end(), 0u);
+  for (std::size_t i = 0; i < n; ++i) ++begin_[key_[i] + 1];
+  for (std::size_t c = 1; c < begin_.size(); ++c) begin_[c] += begin_[c - 1];
+  std::vector<std::uint32_t> next(begin_.begin(), begin_.end() - 1);
+  order.resize(n);
+  for (std::size_t i = 0; i < n; ++i) order[next[key_[i]]++] = i;
+  sorted_cell_.resize(n);
+#pragma omp parallel for schedule(static) if (n > static_cast <std::size_t>(kParallelMin))
+  for (std::size_t k = 0; k < n; ++k) sorted_cell_[k] = cell_of(position + order[k] * Dim);
+}
+
+template class CellList<2>;
+template class CellList<3>;
+
+}  // namespace wec::sph

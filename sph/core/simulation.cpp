@@ -1,0 +1,368 @@
+#include "sph/core/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "sph/core/parallel.hpp"
+
+namespace wec::sph {
+
+double SolverSettings::mass() const {
+  return eos.rho0 * std::pow(dp, dim);
+}
+
+namespace {
+
+template <class T>
+void permute(std::vector<T>& field, const std::vector<std::size_t>& order, int stride,
+             std::vector<T>& scratch) {
+  scratch.resize(field.size());
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(order.size());
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+  for (std::ptrdiff_t k = 0; k < n; ++k)
+    for (int d = 0; d < stride; ++d) scratch[k * stride + d] = field[order[k] * stride + d];
+  field.swap(scratch);
+}
+
+template <int Dim>
+std::array<double, Dim> head(const std::array<double, 3>& a) {
+  std::array<double, Dim> out{};
+  for (int d = 0; d < Dim; ++d) out[d] = a[d];
+  return out;
+}
+
+// World 3-vector of a particle's coordinates (2D stores x, z).
+template <int Dim>
+Eigen::Vector3d to_world(const double* x) {
+  if constexpr (Dim == 2)
+    return {x[0], 0.0, x[1]};
+  else
+    return {x[0], x[1], x[2]};
+}
+template <int Dim>
+void from_world(const Eigen::Vector3d& w, double* x) {
+  if constexpr (Dim == 2) {
+    x[0] = w.x();
+    x[1] = w.z();
+  } else {
+    for (int d = 0; d < 3; ++d) x[d] = w[d];
+  }
+}
+
+}  // namespace
+
+Simulation::Simulation(SolverSettings settings, Particles particles, std::vector<Body> bodies,
+                       std::vector<std::unique_ptr<ParticleEffect>> effects)
+    : settings_(std::move(settings)),
+      p_(std::move(particles)),
+      bodies_(std::move(bodies)),
+      effects_(std::move(effects)) {
+  const int dim = settings_.dim;
+  if (dim != 2 && dim != 3) throw std::invalid_argument("Simulation: dim must be 2 or 3");
+  if (p_.dim != dim) throw std::invalid_argument("Simulation: particles have the wrong dim");
+  if (!(settings_.h > 0.0) || !(settings_.dp > 0.0) || !(settings_.eos.c0 > 0.0))
+    throw std::invalid_argument("Simulation: h, dp and c0 must be positive");
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    if (p_.is_fluid(i)) ++fluid_count_;
+
+  // the cell grid: cells of the kernel support 2h
+  const double cell = 2.0 * settings_.h;
+  if (dim == 2) {
+    cells2_ = CellList<2>(head<2>(settings_.grid_lower), head<2>(settings_.grid_upper), cell);
+    loop2_ = select_pair_loop<2>(settings_.model);
+  } else {
+    cells3_ = CellList<3>(head<3>(settings_.grid_lower), head<3>(settings_.grid_upper), cell);
+    loop3_ = select_pair_loop<3>(settings_.model);
+  }
+
+  // bodies: reference configuration of the particles of bodies that move
+  loads_.assign(bodies_.size(), BodyLoad{});
+  bool any_moves = false;
+  for (auto& b : bodies_) {
+    if (!b.motion) b.motion = std::make_unique<FixedMotion>();
+    any_moves = any_moves || b.motion->moves();
+    any_body_needs_load_ = any_body_needs_load_ || b.motion->needs_load() || b.motion->moves();
+  }
+  if (any_moves) reference_position_ = p_.position;  // ids equal indices before the first sort
+  for (std::size_t bi = 0; bi < bodies_.size(); ++bi) {
+    auto& b = bodies_[bi];
+    BodyInfo info{b.name, dim, b.count, settings_.mass(), Eigen::Vector3d::Zero()};
+    for (std::size_t k = 0; k < b.count; ++k) {
+      const std::size_t i = static_cast<std::size_t>(b.first_id) + k;
+      info.centroid +=
+          dim == 2 ? to_world<2>(&p_.position[i * dim]) : to_world<3>(&p_.position[i * dim]);
+    }
+    if (b.count > 0) info.centroid /= static_cast<double>(b.count);
+    b.motion->start(info);
+  }
+}
+
+Simulation::~Simulation() = default;
+Simulation::Simulation(Simulation&&) noexcept = default;
+Simulation& Simulation::operator=(Simulation&&) noexcept = default;
+
+std::vector<double> Simulation::pressures() const {
+  std::vector<double> p(p_.size());
+  for (std::size_t i = 0; i < p.size(); ++i) p[i] = settings_.eos.pressure(p_.density[i]);
+  return p;
+}
+
+void Simulation::step() {
+  if (settings_.dim == 2)
+    step_impl<2>();
+  else
+    step_impl<3>();
+}
+
+template <int Dim>
+void Simulation::sort_by_cell(bool with_saved_state) {
+  CellList<Dim>& cells = [this]() -> CellList<Dim>& {
+    if constexpr (Dim == 2)
+      return cells2_;
+    else
+      return cells3_;
+  }();
+  cells.build(p_.position.data(), p_.size(), order_);
+  permute(p_.position, order_, Dim, scratch_real_);
+  permute(p_.velocity, order_, Dim, scratch_real_);
+  permute(p_.density, order_, 1, scratch_real_);
+  permute(p_.kind, order_, 1, scratch_int_);
+  permute(p_.body, order_, 1, scratch_int_);
+  permute(p_.id, order_, 1, scratch_int64_);
+  if (with_saved_state) {
+    permute(position_n_, order_, Dim, scratch_real_);
+    permute(velocity_n_, order_, Dim, scratch_real_);
+    permute(density_n_, order_, 1, scratch_real_);
+  }
+}
+
+template <int Dim>
+void Simulation::compute_rates() {
+  const std::size_t n = p_.size();
+  pressure_.resize(n);
+  sound_.resize(n);
+  density_rate_.resize(n);
+  acceleration_.resize(n * Dim);
+  viscous_rate_.resize(n);
+  const TaitEos eos = settings_.eos;
+  const std::ptrdiff_t sn = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static) if (sn > kParallelMin)
+  for (std::ptrdiff_t i = 0; i < sn; ++i) {
+    pressure_[i] = eos.pressure(p_.density[i]);
+    sound_[i] = eos.sound_speed(p_.density[i]);
+  }
+  PairInput in;
+  in.n = n;
+  in.position = p_.position.data();
+  in.velocity = p_.velocity.data();
+  in.density = p_.density.data();
+  in.pressure = pressure_.data();
+  in.sound_speed = sound_.data();
+  in.kind = p_.kind.data();
+  in.mass = settings_.mass();
+  in.h = settings_.h;
+  in.c0 = eos.c0;
+  in.rho0 = eos.rho0;
+  in.eos_b = eos.b();
+  in.eos_gamma = eos.gamma;
+  in.gravity = settings_.gravity;
+  PairOutput out{density_rate_.data(), acceleration_.data(), viscous_rate_.data()};
+  if constexpr (Dim == 2)
+    loop2_(cells2_, in, settings_.model, out);
+  else
+    loop3_(cells3_, in, settings_.model, out);
+}
+
+template <int Dim>
+double Simulation::time_step() const {
+  // dt = CFL min(min_i sqrt(h/|a_i|), h/(max(c0, 10|v|max) + max_i visc_i)), floored
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p_.size());
+  double a2max = 0.0, v2max = 0.0, visc = 0.0;
+  const auto& g = settings_.gravity;
+#pragma omp parallel for schedule(static) if (n > kParallelMin) reduction(max : a2max, v2max, visc)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    visc = std::max(visc, viscous_rate_[i]);
+    if (p_.kind[i] != static_cast<int>(ParticleKind::fluid)) continue;
+    double a2 = 0.0, v2 = 0.0;
+    for (int d = 0; d < Dim; ++d) {
+      const double a = acceleration_[i * Dim + d] + g[d];
+      a2 += a * a;
+      v2 += p_.velocity[i * Dim + d] * p_.velocity[i * Dim + d];
+    }
+    a2max = std::max(a2max, a2);
+    v2max = std::max(v2max, v2);
+  }
+  const double h = settings_.h;
+  const double amax = std::sqrt(a2max);
+  const double dt_force =
+      amax > 0.0 ? std::sqrt(h / amax) : std::numeric_limits<double>::infinity();
+  const double cs = std::max(settings_.eos.c0, 10.0 * std::sqrt(v2max));
+  const double dt_cv = h / (cs + visc);
+  const double dt = settings_.cfl * std::min(dt_force, dt_cv);
+  return std::max(dt, settings_.dt_floor_factor * h / settings_.eos.c0);
+}
+
+template <int Dim>
+void Simulation::move_bodies(Stage stage, double dt) {
+  if (bodies_.empty() || !any_body_needs_load_) return;
+  const double m = settings_.mass();
+  // fluid load on each body (serial: an ordered sum, independent of the thread count)
+  for (auto& l : loads_) l = BodyLoad{};
+  std::vector<Eigen::Vector3d> about(bodies_.size());
+  for (std::size_t b = 0; b < bodies_.size(); ++b)
+    about[b] = bodies_[b].motion->reference_point() + bodies_[b].motion->pose().translation;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    const int b = p_.body[i];
+    if (b < 0 || p_.kind[i] != static_cast<int>(ParticleKind::body)) continue;
+    const Eigen::Vector3d f = m * to_world<Dim>(&acceleration_[i * Dim]);
+    loads_[b].force += f;
+    loads_[b].moment += (to_world<Dim>(&p_.position[i * Dim]) - about[b]).cross(f);
+  }
+  // advance each body and place its particles rigidly
+  std::vector<RigidPose> poses(bodies_.size());
+  std::vector<bool> moving(bodies_.size(), false);
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    auto& motion = *bodies_[b].motion;
+    if (!motion.moves() && !motion.needs_load()) continue;
+    poses[b] = motion.advance(stage, time_, dt, loads_[b]);
+    moving[b] = motion.moves();
+  }
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p_.size());
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const int b = p_.body[i];
+    if (b < 0 || !moving[b]) continue;
+    const RigidPose& pose = poses[b];
+    const Eigen::Vector3d ref = bodies_[b].motion->reference_point();
+    const Eigen::Vector3d x0 = to_world<Dim>(&reference_position_[p_.id[i] * Dim]);
+    const Eigen::Vector3d centre = ref + pose.translation;
+    const Eigen::Vector3d x = centre + pose.rotation * (x0 - ref);
+    const Eigen::Vector3d v = pose.velocity + pose.angular_velocity.cross(x - centre);
+    from_world<Dim>(x, &p_.position[i * Dim]);
+    from_world<Dim>(v, &p_.velocity[i * Dim]);
+  }
+}
+
+template <int Dim>
+void Simulation::step_impl() {
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p_.size());
+  const auto g = settings_.gravity;
+  const double rho0 = settings_.eos.rho0;
+  constexpr int kFluid = static_cast<int>(ParticleKind::fluid);
+
+  // predictor: rates at t_n, then half a step
+  sort_by_cell<Dim>(false);
+  compute_rates<Dim>();
+  const double dt = time_step<Dim>();
+  const double half = 0.5 * dt;
+  position_n_ = p_.position;
+  velocity_n_ = p_.velocity;
+  density_n_ = p_.density;
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const double rho = p_.density[i] + half * density_rate_[i];
+    if (p_.kind[i] == kFluid) {
+      for (int d = 0; d < Dim; ++d) {
+        const std::size_t k = i * Dim + d;
+        p_.position[k] += half * p_.velocity[k];
+        p_.velocity[k] += half * (acceleration_[k] + g[d]);
+      }
+      p_.density[i] = rho;
+    } else {
+      p_.density[i] = std::max(rho, rho0);  // walls never pull fluid
+    }
+  }
+  move_bodies<Dim>(Stage::predictor, dt);
+  for (auto& e : effects_) e->after_update(Stage::predictor, time_, dt, p_);
+
+  // corrector: re-sort into cells, rates at t_n + dt/2, full step from t_n
+  sort_by_cell<Dim>(true);
+  compute_rates<Dim>();
+  bool finite = true;
+#pragma omp parallel for schedule(static) if (n > kParallelMin) reduction(&& : finite)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    // DualSPHysics density update: rho^{n+1} = rho^n (2 - eps)/(2 + eps)
+    const double eps = -density_rate_[i] * dt / p_.density[i];
+    const double rho = density_n_[i] * (2.0 - eps) / (2.0 + eps);
+    if (p_.kind[i] == kFluid) {
+      for (int d = 0; d < Dim; ++d) {
+        const std::size_t k = i * Dim + d;
+        const double v = velocity_n_[k] + dt * (acceleration_[k] + g[d]);
+        p_.position[k] = position_n_[k] + half * (v + velocity_n_[k]);
+        p_.velocity[k] = v;
+        finite = finite && std::isfinite(p_.position[k]);
+      }
+      p_.density[i] = rho;
+      finite = finite && std::isfinite(rho);
+    } else {
+      p_.density[i] = std::max(rho, rho0);
+    }
+  }
+  move_bodies<Dim>(Stage::corrector, dt);
+  for (auto& e : effects_) e->after_update(Stage::corrector, time_, dt, p_);
+
+  time_ += dt;
+  last_dt_ = dt;
+  ++step_;
+  if (!finite)
+    throw SimulationError(fmt::format(
+        "simulation diverged: non-finite fluid position or density at t = {:.6g} s (step {})",
+        time_, step_));
+}
+
+SimulationState Simulation::save() const {
+  SimulationState s;
+  s.time = time_;
+  s.step = step_;
+  s.reals["position"] = p_.position;
+  s.reals["velocity"] = p_.velocity;
+  s.reals["density"] = p_.density;
+  s.reals["last_dt"] = {last_dt_};
+  s.integers["kind"].assign(p_.kind.begin(), p_.kind.end());
+  s.integers["body"].assign(p_.body.begin(), p_.body.end());
+  s.integers["id"].assign(p_.id.begin(), p_.id.end());
+  for (const auto& b : bodies_) s.reals["body/" + b.name] = b.motion->state();
+  for (std::size_t e = 0; e < effects_.size(); ++e)
+    s.reals[fmt::format("effect/{}/{}", e, effects_[e]->name())] = effects_[e]->state();
+  return s;
+}
+
+void Simulation::restore(const SimulationState& s) {
+  auto reals = [&](const std::string& k) -> const std::vector<double>& {
+    auto it = s.reals.find(k);
+    if (it == s.reals.end()) throw SimulationError("checkpoint lacks '" + k + "'");
+    return it->second;
+  };
+  auto ints = [&](const std::string& k) -> const std::vector<long long>& {
+    auto it = s.integers.find(k);
+    if (it == s.integers.end()) throw SimulationError("checkpoint lacks '" + k + "'");
+    return it->second;
+  };
+  const std::size_t n = p_.size();
+  if (reals("position").size() != n * p_.dim || ints("id").size() != n)
+    throw SimulationError(fmt::format(
+        "checkpoint does not match the scene: {} particles in the checkpoint, {} in the scene",
+        ints("id").size(), n));
+  p_.position = reals("position");
+  p_.velocity = reals("velocity");
+  p_.density = reals("density");
+  const auto& kind = ints("kind");
+  const auto& body = ints("body");
+  const auto& id = ints("id");
+  for (std::size_t i = 0; i < n; ++i) {
+    p_.kind[i] = static_cast<int>(kind[i]);
+    p_.body[i] = static_cast<int>(body[i]);
+    p_.id[i] = static_cast<std::int64_t>(id[i]);
+  }
+  last_dt_ = reals("last_dt").at(0);
+  time_ = s.time;
+  step_ = s.step;
+  for (auto& b : bodies_) b.motion->restore(reals("body/" + b.name));
+  for (std::size_t e = 0; e < effects_.size(); ++e)
+    effects_[e]->restore(reals(fmt::format("effect/{}/{}", e, effects_[e]->name())));
+}
+
+}  // namespace wec::sph

@@ -1,0 +1,119 @@
+#pragma once
+// A weakly-compressible SPH simulation (formulation: DESIGN.md "SPH: the formulation"): owns its
+// particles, bodies and effects, and advances them with the symplectic predictor-corrector
+// scheme and a variable time step. No global state: several simulations may live in one process.
+#include <array>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sph/bodies/body_motion.hpp"
+#include "sph/core/cell_list.hpp"
+#include "sph/core/pair_loop.hpp"
+#include "sph/core/particle_effect.hpp"
+#include "sph/core/particles.hpp"
+#include "sph/core/tait_eos.hpp"
+
+namespace wec::sph {
+
+// Thrown when the run cannot continue (non-finite fields, time step collapse).
+class SimulationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct SolverSettings {
+  int dim = 2;
+  double dp = 0.0;                                   // m, initial particle spacing
+  double h = 0.0;                                    // m, smoothing length
+  TaitEos eos;                                       // rho0, c0, gamma
+  std::array<double, 3> gravity{};                   // m/s^2, first `dim` components (2D: x, z)
+  PairModel model;                                   // density diffusion and viscosity
+  double cfl = 0.2;                                  // Courant number
+  double dt_floor_factor = 0.05;                     // dt >= dt_floor_factor h / c0
+  std::array<double, 3> grid_lower{}, grid_upper{};  // region the cell grid covers
+  double mass() const;                               // rho0 dp^dim, the same for every particle
+};
+
+// A body: its particles (a contiguous id range, created together) and its motion.
+struct Body {
+  std::string name;
+  std::int64_t first_id = 0;
+  std::size_t count = 0;
+  std::unique_ptr<BodyMotion> motion;
+};
+
+// Checkpointable state, by name (the layout of sph/io's Checkpoint).
+struct SimulationState {
+  double time = 0.0;
+  long long step = 0;
+  std::map<std::string, std::vector<double>> reals;
+  std::map<std::string, std::vector<long long>> integers;
+};
+
+class Simulation {
+ public:
+  // `particles` in creation order (id = index); every body particle's id lies in its body's range.
+  Simulation(SolverSettings settings, Particles particles, std::vector<Body> bodies,
+             std::vector<std::unique_ptr<ParticleEffect>> effects);
+  ~Simulation();
+  Simulation(Simulation&&) noexcept;
+  Simulation& operator=(Simulation&&) noexcept;
+
+  void step();  // one predictor-corrector step with a new dt
+
+  double time() const { return time_; }
+  long long steps() const { return step_; }
+  double last_dt() const { return last_dt_; }
+  const SolverSettings& settings() const { return settings_; }
+  const Particles& particles() const { return p_; }  // current, cell-sorted order
+  std::size_t fluid_count() const { return fluid_count_; }
+  std::vector<double> pressures() const;  // EOS of the current densities
+  const std::vector<Body>& bodies() const { return bodies_; }
+  // Fluid load on a body at the last corrector (zero if the body neither moves nor needs it).
+  const BodyLoad& body_load(std::size_t b) const { return loads_[b]; }
+
+  SimulationState save() const;
+  void restore(const SimulationState& state);  // on a simulation built from the same scene
+
+ private:
+  template <int Dim>
+  void step_impl();
+  template <int Dim>
+  void sort_by_cell(bool with_saved_state);
+  template <int Dim>
+  void compute_rates();
+  template <int Dim>
+  double time_step() const;
+  template <int Dim>
+  void move_bodies(Stage stage, double dt);
+
+  SolverSettings settings_;
+  Particles p_;
+  std::vector<Body> bodies_;
+  std::vector<std::unique_ptr<ParticleEffect>> effects_;
+  std::vector<BodyLoad> loads_;
+  std::size_t fluid_count_ = 0;
+  double time_ = 0.0, last_dt_ = 0.0;
+  long long step_ = 0;
+  bool any_body_needs_load_ = false;
+
+  CellList<2> cells2_;
+  CellList<3> cells3_;
+  PairLoopFunction<2> loop2_ = nullptr;
+  PairLoopFunction<3> loop3_ = nullptr;
+
+  // work arrays (cell-sorted like p_)
+  std::vector<double> pressure_, sound_, density_rate_, acceleration_, viscous_rate_;
+  std::vector<double> position_n_, velocity_n_, density_n_;  // state at t_n during a step
+  std::vector<double> reference_position_;  // by id, dim per particle: body particles at t = 0
+  std::vector<std::size_t> order_;
+  std::vector<double> scratch_real_;
+  std::vector<std::int64_t> scratch_int64_;
+  std::vector<int> scratch_int_;
+};
+
+}  // namespace wec::sph

@@ -1,0 +1,89 @@
+#include "sph/probes/point_probes.hpp"
+
+#include <cmath>
+
+#include "sph/core/wendland_c2.hpp"
+
+namespace wec::sph {
+
+namespace {
+
+double kernel_value(int dim, double h, double r) {
+  return dim == 2 ? WendlandC2<2>(h).value(r) : WendlandC2<3>(h).value(r);
+}
+
+}  // namespace
+
+SurfaceElevationProbe::SurfaceElevationProbe(std::string name, std::array<double, 2> horizontal,
+                                             double z_bottom, double z_top)
+    : name_(std::move(name)), xy_(horizontal), z_bottom_(z_bottom), z_top_(z_top) {}
+
+void SurfaceElevationProbe::measure(const Simulation& sim, std::vector<double>& values) const {
+  const auto& s = sim.settings();
+  const auto& p = sim.particles();
+  const int dim = s.dim;
+  const double h = s.h, support = 2.0 * h, m = s.mass();
+  // fluid particles near the vertical line: horizontal offset and height
+  std::vector<double> off2, z;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!p.is_fluid(i)) continue;
+    double d2 = 0.0;
+    for (int d = 0; d < dim - 1; ++d) {
+      const double dx = p.position[i * dim + d] - xy_[d];
+      d2 += dx * dx;
+    }
+    if (d2 < support * support) {
+      off2.push_back(d2);
+      z.push_back(p.position[i * dim + dim - 1]);
+    }
+  }
+  // sample the mass sum from the top down; the first sample at or above half rho0 is the surface
+  const double half = 0.5 * s.eos.rho0;
+  const double dz = 0.1 * s.dp;
+  auto mass_at = [&](double zs) {
+    double sum = 0.0;
+    for (std::size_t k = 0; k < z.size(); ++k)
+      sum += m * kernel_value(dim, h, std::sqrt(off2[k] + (z[k] - zs) * (z[k] - zs)));
+    return sum;
+  };
+  double z_max = z_bottom_;
+  for (double zk : z) z_max = std::max(z_max, zk);
+  double above = std::min(z_top_, z_max + support);
+  double m_above = mass_at(above);
+  double level = z_bottom_;  // dry line
+  for (double zs = above - dz; zs >= z_bottom_; zs -= dz) {
+    const double ms = mass_at(zs);
+    if (ms >= half) {
+      // linear interpolation between the samples around the crossing
+      level = zs + dz * (ms - half) / std::max(ms - m_above, 1e-300);
+      break;
+    }
+    above = zs;
+    m_above = ms;
+  }
+  values.push_back(level);
+}
+
+PressureProbe::PressureProbe(std::string name, std::array<double, 3> position)
+    : name_(std::move(name)), x_(position) {}
+
+void PressureProbe::measure(const Simulation& sim, std::vector<double>& values) const {
+  const auto& s = sim.settings();
+  const auto& p = sim.particles();
+  const int dim = s.dim;
+  double num = 0.0, den = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    double r2 = 0.0;
+    for (int d = 0; d < dim; ++d) {
+      const double dx = p.position[i * dim + d] - x_[d];
+      r2 += dx * dx;
+    }
+    if (r2 >= 4.0 * s.h * s.h) continue;
+    const double w = kernel_value(dim, s.h, std::sqrt(r2)) / p.density[i];
+    num += s.eos.pressure(p.density[i]) * w;
+    den += w;
+  }
+  values.push_back(den > 0.0 ? num / den : 0.0);
+}
+
+}  // namespace wec::sph

@@ -1,0 +1,41 @@
+#pragma once
+// A scene file (TOML, docs/SCENES.md) turned into a ready-to-run simulation, its probes and its
+// output schedule. Every key is read through wec::input, so any bad input stops here, with
+// file:line:col and the key, before a particle is made.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sph/core/simulation.hpp"
+#include "sph/input/parameter_dictionary.hpp"
+#include "sph/probes/probe.hpp"
+
+namespace wec::sph {
+
+struct Box {
+  std::array<double, 3> lower{}, upper{};  // first dim components used
+};
+
+struct OutputSettings {
+  double series_interval = 0.0;      // s of simulated time between probe rows
+  double snapshot_interval = 0.0;    // s of simulated time between snapshots; 0: none
+  double checkpoint_interval = 0.0;  // s of wall-clock time between checkpoints; 0: at the end only
+};
+
+struct Scene {
+  std::string file;  // scene file name, for messages
+  std::string text;  // scene text with --set overrides, for provenance
+  int dim = 2;
+  Box tank;  // interior of the tank
+  std::unique_ptr<Simulation> simulation;
+  ProbeSet probes;
+  OutputSettings output;
+  double end_time = 0.0;  // s
+};
+
+// Reads and validates the whole scene; throws input::InputError on any bad input.
+Scene build_scene(input::Dictionary& dictionary);
+// from_file + `--set` overrides + build_scene.
+Scene load_scene(const std::string& file, const std::vector<std::string>& overrides = {});
+
+}  // namespace wec::sph

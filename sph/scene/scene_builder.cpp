@@ -1,0 +1,334 @@
+// Scene file -> Simulation. Sections are read in the order a scene file has them:
+// domain, tank, fluid (blocks), bodies, effects, probes, output, time.
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include <fmt/format.h>
+
+#include "sph/probes/global_probes.hpp"
+#include "sph/probes/point_probes.hpp"
+#include "sph/scene/scene.hpp"
+#include "sph/scene/scene_context.hpp"
+
+namespace wec::sph {
+
+namespace {
+
+using input::Range;
+using input::Section;
+
+std::array<double, 3> vec3(const std::vector<double>& v) {
+  std::array<double, 3> a{};
+  for (std::size_t d = 0; d < v.size() && d < 3; ++d) a[d] = v[d];
+  return a;
+}
+
+// Lattice coordinate k along one axis of a tank wall box: inside [lo, hi) the lattice is aligned
+// on lo; beyond hi it is aligned on hi, so walls always sit dp/2 outside each face.
+struct Axis {
+  double lo, hi, dp;
+  long long inside;  // lattice points inside [lo, hi]
+  double at(long long k) const {
+    return k < inside ? lo + (k + 0.5) * dp : hi + (k - inside + 0.5) * dp;
+  }
+};
+
+// Visits the tank wall particles (floor, side walls, optional lid) in a fixed order.
+template <class Fn>
+void for_each_wall_point(int dim, const Box& tank, double dp, long long layers, bool lid, Fn&& fn) {
+  std::array<Axis, 3> axis;
+  std::array<long long, 3> first{0, 0, 0}, last{1, 1, 1};  // k in [first, last)
+  for (int d = 0; d < dim; ++d) {
+    const double extent = tank.upper[d] - tank.lower[d];
+    axis[d] = {tank.lower[d], tank.upper[d], dp,
+               std::max(1LL, std::llround(std::floor(extent / dp + 1e-9)))};
+    first[d] = -layers;
+    last[d] = axis[d].inside + layers;
+  }
+  const int up = dim - 1;
+  if (!lid) last[up] = axis[up].inside;
+  for (long long k = first[2]; k < last[2]; ++k)
+    for (long long j = first[1]; j < last[1]; ++j)
+      for (long long i = first[0]; i < last[0]; ++i) {
+        const long long idx[3] = {i, j, k};
+        bool inside = true;
+        for (int d = 0; d < dim; ++d) inside = inside && idx[d] >= 0 && idx[d] < axis[d].inside;
+        if (inside) continue;
+        double x[3] = {0, 0, 0};
+        for (int d = 0; d < dim; ++d) x[d] = axis[d].at(idx[d]);
+        fn(x);
+      }
+}
+
+struct FluidBlock {
+  std::array<double, 3> lower{}, upper{}, velocity{};
+  std::array<long long, 3> count{1, 1, 1};
+  bool hydrostatic = true;
+  double surface = 0.0;  // z of the block's top, for the hydrostatic initial density
+};
+
+bool boxes_overlap(int dim, const std::array<double, 3>& alo, const std::array<double, 3>& ahi,
+                   const std::array<double, 3>& blo, const std::array<double, 3>& bhi) {
+  for (int d = 0; d < dim; ++d)
+    if (ahi[d] <= blo[d] || bhi[d] <= alo[d]) return false;
+  return true;
+}
+
+}  // namespace
+
+Scene build_scene(input::Dictionary& dictionary) {
+  Section root = dictionary.root();
+  Scene scene;
+  scene.file = dictionary.name();
+  scene.text = dictionary.text();
+
+  // ---- domain ----
+  Section domain = root.section("domain");
+  const int dim = static_cast<int>(domain.integer("dim", Range::closed(2, 3)));
+  const std::size_t udim = static_cast<std::size_t>(dim);
+  scene.dim = dim;
+  const double dp = domain.number("dp", Range::positive());
+  const double coefh = domain.number("coefh", 1.2, Range::closed(0.5, 3.0));
+  const double h = coefh * std::sqrt(static_cast<double>(dim)) * dp;
+  const long long max_particles = domain.integer("max_particles", 5'000'000, Range::positive());
+
+  // ---- tank ----
+  Section tank = root.section("tank");
+  const auto tank_lo = tank.numbers("lower", udim);
+  const auto tank_hi = tank.numbers("upper", udim);
+  for (std::size_t d = 0; d < udim; ++d)
+    if (!(tank_hi[d] - tank_lo[d] >= dp))
+      tank.fail("upper", "the tank must be at least dp larger than 'lower' in every coordinate");
+  scene.tank = {vec3(tank_lo), vec3(tank_hi)};
+  const bool lid = tank.boolean("lid", false);
+  const long long layers = tank.integer(
+      "wall_layers", static_cast<long long>(std::ceil(2.0 * h / dp - 1e-9)), Range::closed(1, 20));
+
+  // ---- fluid ----
+  Section fluid = root.section("fluid");
+  const double rho0 = fluid.number("density", 1000.0, Range::positive());
+  std::vector<double> g_default(udim, 0.0);
+  g_default[udim - 1] = -9.81;
+  const auto gravity_v = fluid.has("gravity") ? fluid.numbers("gravity", udim) : g_default;
+  const double gamma = fluid.number("gamma", 7.0, Range::closed(1.0, 10.0));
+  std::vector<FluidBlock> blocks;
+  const auto block_sections = fluid.sections("blocks");
+  if (block_sections.empty()) fluid.fail("blocks", "at least one [[fluid.blocks]] is required");
+  double fluid_top = -std::numeric_limits<double>::infinity();
+  for (const Section& b : block_sections) {
+    FluidBlock blk;
+    const auto lo = b.numbers("lower", udim);
+    const auto hi = b.numbers("upper", udim);
+    blk.lower = vec3(lo);
+    blk.upper = vec3(hi);
+    if (b.has("velocity")) blk.velocity = vec3(b.numbers("velocity", udim));
+    blk.hydrostatic = b.boolean("hydrostatic", true);
+    for (std::size_t d = 0; d < udim; ++d) {
+      if (!(hi[d] > lo[d])) b.fail("upper", "must be above 'lower' in every coordinate");
+      blk.count[d] = std::max(1LL, std::llround((hi[d] - lo[d]) / dp));
+    }
+    // inside the tank, clear of its walls
+    const double tol = 1e-9 * dp;
+    bool outside = false, crosses = false;
+    for (std::size_t d = 0; d < udim; ++d) {
+      if (hi[d] <= tank_lo[d] + tol || lo[d] >= tank_hi[d] - tol) outside = true;
+      if (lo[d] < tank_lo[d] - tol || hi[d] > tank_hi[d] + tol) crosses = true;
+    }
+    if (outside) b.fail("lower", "the fluid block lies outside the tank");
+    if (crosses) {
+      const bool low = [&] {
+        for (std::size_t d = 0; d < udim; ++d)
+          if (lo[d] < tank_lo[d] - tol) return true;
+        return false;
+      }();
+      b.fail(
+          low ? "lower" : "upper",
+          "the fluid block overlaps a tank wall (it must lie inside 'tank.lower'..'tank.upper')");
+    }
+    blk.surface = hi[udim - 1];
+    fluid_top = std::max(fluid_top, blk.surface);
+    blocks.push_back(blk);
+  }
+  const double depth = fluid_top - tank_lo[udim - 1];
+  const double gmag =
+      std::sqrt(std::inner_product(gravity_v.begin(), gravity_v.end(), gravity_v.begin(), 0.0));
+  double c0 = 0.0;
+  if (fluid.has("c0")) {
+    c0 = fluid.number("c0", Range::positive());
+  } else {
+    const double coefsound = fluid.number("coefsound", 20.0, Range::closed(1.0, 200.0));
+    c0 = coefsound * std::sqrt(std::max(gmag, 1e-12) * std::max(depth, dp));
+  }
+
+  SceneContext ctx;
+  ctx.dim = dim;
+  ctx.dp = dp;
+  ctx.h = h;
+  ctx.tank = scene.tank;
+  ctx.eos = TaitEos{rho0, c0, gamma};
+  ctx.gravity = vec3(gravity_v);
+
+  // ---- bodies ----
+  struct PendingBody {
+    std::string name;
+    BodyParticles particles;
+    std::unique_ptr<BodyMotion> motion;
+  };
+  std::vector<PendingBody> pending;
+  for (const Section& b : root.sections("bodies")) {
+    PendingBody pb;
+    pb.name = b.string("name");
+    if (pb.name == "tank") b.fail("name", "'tank' is the name of the tank's walls");
+    for (const auto& other : pending)
+      if (other.name == pb.name) b.fail("name", fmt::format("a body named '{}' exists", pb.name));
+    pb.particles = build_body_particles(b.string("shape"), b, ctx);
+    pb.motion = build_body_motion(b.string("motion", "fixed"), b, ctx);
+    if (pb.particles.check_fluid_overlap)
+      for (std::size_t k = 0; k < blocks.size(); ++k)
+        if (boxes_overlap(dim, blocks[k].lower, blocks[k].upper, pb.particles.solid_lower,
+                          pb.particles.solid_upper))
+          block_sections[k].fail("lower",
+                                 fmt::format("the fluid block overlaps body '{}'", pb.name));
+    pending.push_back(std::move(pb));
+  }
+
+  // ---- effects ----
+  Effects effects = build_effects(root.section_if("effects"), ctx);
+
+  // ---- probes ----
+  for (const Section& pr : root.sections("probes")) {
+    const std::string kind =
+        pr.choice("kind", {"surface_elevation", "pressure", "front", "energy", "density"}, "");
+    if (kind == "surface_elevation") {
+      const auto at = pr.numbers("position", udim - 1);
+      std::array<double, 2> xy{at[0], udim == 3 ? at[1] : 0.0};
+      scene.probes.add(std::make_unique<SurfaceElevationProbe>(
+          pr.string("name"), xy, tank_lo[udim - 1], tank_hi[udim - 1] + 2.0 * h));
+    } else if (kind == "pressure") {
+      scene.probes.add(
+          std::make_unique<PressureProbe>(pr.string("name"), vec3(pr.numbers("position", udim))));
+    } else if (kind == "front") {
+      scene.probes.add(std::make_unique<FrontProbe>(pr.string("name", "front_x"), tank_lo[udim - 1],
+                                                    pr.number("band", 2.0 * h, Range::positive())));
+    } else if (kind == "energy") {
+      scene.probes.add(std::make_unique<EnergyProbe>(pr.string("prefix", "")));
+    } else if (kind == "density") {
+      scene.probes.add(std::make_unique<DensityRangeProbe>(pr.string("prefix", "")));
+    }
+  }
+  {
+    const auto ch = scene.probes.channels();
+    for (std::size_t a = 0; a < ch.size(); ++a)
+      for (std::size_t b = a + 1; b < ch.size(); ++b)
+        if (ch[a].name == ch[b].name)
+          root.fail("probes", fmt::format("two probe channels are named '{}'", ch[a].name));
+  }
+
+  // ---- output ----
+  if (auto out = root.section_if("output")) {
+    scene.output.series_interval = out->number("series_interval", 0.01, Range::positive());
+    scene.output.snapshot_interval = out->number("snapshot_interval", 0.0, Range::non_negative());
+    scene.output.checkpoint_interval =
+        out->number("checkpoint_interval", 600.0, Range::non_negative());
+  } else {
+    scene.output = {0.01, 0.0, 600.0};
+  }
+
+  // ---- time ----
+  Section time = root.section("time");
+  scene.end_time = time.number("end", Range::positive());
+  SolverSettings settings;
+  settings.dim = dim;
+  settings.dp = dp;
+  settings.h = h;
+  settings.eos = ctx.eos;
+  settings.gravity = ctx.gravity;
+  settings.model = effects.pair_model;
+  settings.cfl = time.number("cfl", 0.2, Range::open_closed(0.0, 1.0));
+  settings.dt_floor_factor = time.number("dt_floor", 0.05, Range::closed(0.0, 1.0));
+
+  dictionary.check_all_used();
+
+  // ---- the particle budget, before any particle is made ----
+  long long count = 0;
+  for_each_wall_point(dim, scene.tank, dp, layers, lid, [&](const double*) { ++count; });
+  for (const auto& b : blocks) count += b.count[0] * b.count[1] * b.count[2];
+  for (const auto& b : pending) count += static_cast<long long>(b.particles.position.size() / udim);
+  if (count > max_particles)
+    domain.fail(domain.has("max_particles") ? "max_particles" : "dp",
+                fmt::format("the scene makes {} particles, more than max_particles = {}", count,
+                            max_particles));
+
+  // ---- particles: fluid blocks, tank walls, bodies (ids in that order) ----
+  Particles particles;
+  particles.dim = dim;
+  const double zero[3] = {0, 0, 0};
+  for (const auto& b : blocks) {
+    for (long long k = 0; k < b.count[2]; ++k)
+      for (long long j = 0; j < b.count[1]; ++j)
+        for (long long i = 0; i < b.count[0]; ++i) {
+          const long long idx[3] = {i, j, k};
+          double x[3];
+          for (int d = 0; d < dim; ++d)
+            x[d] = b.lower[d] + (idx[d] + 0.5) * (b.upper[d] - b.lower[d]) / b.count[d];
+          const double depth_here = b.surface - x[dim - 1];
+          const double rho = b.hydrostatic ? ctx.eos.density(rho0 * gmag * depth_here) : rho0;
+          particles.add(x, b.velocity.data(), rho, ParticleKind::fluid, -1);
+        }
+  }
+  std::vector<Body> bodies;
+  {
+    Body t;
+    t.name = "tank";
+    t.first_id = static_cast<std::int64_t>(particles.size());
+    // wall particles under a fluid block start at the block's hydrostatic density, so the
+    // water does not first sink into the walls to compress them
+    const double reach = layers * dp;
+    for_each_wall_point(dim, scene.tank, dp, layers, lid, [&](const double* x) {
+      double rho = rho0;
+      for (const auto& b : blocks) {
+        if (!b.hydrostatic) continue;
+        bool below = x[dim - 1] < b.surface;
+        for (int d = 0; d < dim - 1; ++d)
+          below = below && x[d] > b.lower[d] - reach && x[d] < b.upper[d] + reach;
+        if (below) rho = std::max(rho, ctx.eos.density(rho0 * gmag * (b.surface - x[dim - 1])));
+      }
+      particles.add(x, zero, rho, ParticleKind::wall, 0);
+    });
+    t.count = particles.size() - static_cast<std::size_t>(t.first_id);
+    t.motion = std::make_unique<FixedMotion>();
+    bodies.push_back(std::move(t));
+  }
+  for (auto& pb : pending) {
+    Body b;
+    b.name = pb.name;
+    b.first_id = static_cast<std::int64_t>(particles.size());
+    const bool active = pb.motion->moves() || pb.motion->needs_load();
+    const int index = static_cast<int>(bodies.size());
+    for (std::size_t k = 0; k < pb.particles.position.size() / udim; ++k)
+      particles.add(&pb.particles.position[k * udim], zero, rho0,
+                    active ? ParticleKind::body : ParticleKind::wall, index);
+    b.count = particles.size() - static_cast<std::size_t>(b.first_id);
+    b.motion = std::move(pb.motion);
+    bodies.push_back(std::move(b));
+  }
+
+  // the cell grid covers the tank with its walls and some room above
+  for (int d = 0; d < dim; ++d) {
+    settings.grid_lower[d] = tank_lo[d] - (layers + 1) * dp;
+    settings.grid_upper[d] = tank_hi[d] + (layers + 1) * dp;
+  }
+  settings.grid_upper[dim - 1] += 0.5 * (tank_hi[udim - 1] - tank_lo[udim - 1]);
+  scene.simulation = std::make_unique<Simulation>(settings, std::move(particles), std::move(bodies),
+                                                  std::move(effects.particle_effects));
+  return scene;
+}
+
+Scene load_scene(const std::string& file, const std::vector<std::string>& overrides) {
+  auto dictionary = input::Dictionary::from_file(file);
+  for (const auto& s : overrides) dictionary->set(s);
+  return build_scene(*dictionary);
+}
+
+}  // namespace wec::sph

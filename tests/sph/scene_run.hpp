@@ -1,0 +1,70 @@
+#pragma once
+// Test helper: run a scene file for a while and keep its probe series in memory.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sph/scene/scene.hpp"
+
+namespace wec::sph::scenetest {
+
+inline std::string case_file(const std::string& name) {
+  return std::string(WECSPH_SOURCE_DIR) + "/cases/" + name;
+}
+
+struct Series {
+  std::vector<ProbeChannel> channels;
+  std::vector<double> time;
+  std::vector<std::vector<double>> rows;
+  std::vector<double> column(const std::string& name) const {
+    std::size_t k = 0;
+    while (k < channels.size() && channels[k].name != name) ++k;
+    std::vector<double> out;
+    for (const auto& r : rows) out.push_back(r.at(k));
+    return out;
+  }
+};
+
+// Steps `scene` until `end` (s), recording a probe row every `interval` (s); `each_step` runs
+// after every step (checks that must hold at all times).
+inline Series run(Scene& scene, double end, double interval,
+                  const std::function<void(const Simulation&)>& each_step = {}) {
+  Series s;
+  s.channels = scene.probes.channels();
+  Simulation& sim = *scene.simulation;
+  double next = sim.time();
+  while (true) {
+    if (sim.time() >= next - 1e-12) {
+      s.time.push_back(sim.time());
+      s.rows.push_back(scene.probes.measure(sim));
+      next += interval;
+    }
+    if (sim.time() >= end) break;
+    sim.step();
+    if (each_step) each_step(sim);
+  }
+  return s;
+}
+
+// Fluid particles inside the tank interior (walls are dp/2 outside each face; `margin` allows a
+// particle to sit that close to a face). Returns the number of fluid particles outside.
+inline std::size_t fluid_outside_tank(const Scene& scene, double margin, bool open_top = true) {
+  const auto& p = scene.simulation->particles();
+  const int dim = p.dim;
+  std::size_t outside = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!p.is_fluid(i)) continue;
+    for (int d = 0; d < dim; ++d) {
+      const double x = p.position[i * dim + d];
+      const bool top = d == dim - 1;
+      if (x < scene.tank.lower[d] - margin ||
+          (!(top && open_top) && x > scene.tank.upper[d] + margin)) {
+        ++outside;
+        break;
+      }
+    }
+  }
+  return outside;
+}
+
+}  // namespace wec::sph::scenetest
