@@ -324,9 +324,12 @@ SimulationState Simulation::save() const {
   s.integers["kind"].assign(p_.kind.begin(), p_.kind.end());
   s.integers["body"].assign(p_.body.begin(), p_.body.end());
   s.integers["id"].assign(p_.id.begin(), p_.id.end());
-  for (const auto& b : bodies_) s.reals["body/" + b.name] = b.motion->state();
+  // stateless bodies and effects store nothing (an absent entry restores as empty)
+  for (const auto& b : bodies_)
+    if (auto st = b.motion->state(); !st.empty()) s.reals["body." + b.name] = std::move(st);
   for (std::size_t e = 0; e < effects_.size(); ++e)
-    s.reals[fmt::format("effect/{}/{}", e, effects_[e]->name())] = effects_[e]->state();
+    if (auto st = effects_[e]->state(); !st.empty())
+      s.reals[fmt::format("effect.{}.{}", e, effects_[e]->name())] = std::move(st);
   return s;
 }
 
@@ -360,9 +363,13 @@ void Simulation::restore(const SimulationState& s) {
   last_dt_ = reals("last_dt").at(0);
   time_ = s.time;
   step_ = s.step;
-  for (auto& b : bodies_) b.motion->restore(reals("body/" + b.name));
+  auto optional_reals = [&](const std::string& k) {
+    auto it = s.reals.find(k);
+    return it == s.reals.end() ? std::vector<double>{} : it->second;
+  };
+  for (auto& b : bodies_) b.motion->restore(optional_reals("body." + b.name));
   for (std::size_t e = 0; e < effects_.size(); ++e)
-    effects_[e]->restore(reals(fmt::format("effect/{}/{}", e, effects_[e]->name())));
+    effects_[e]->restore(optional_reals(fmt::format("effect.{}.{}", e, effects_[e]->name())));
 }
 
 }  // namespace wec::sph

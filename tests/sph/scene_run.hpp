@@ -1,5 +1,7 @@
 #pragma once
 // Test helper: run a scene file for a while and keep its probe series in memory.
+#include <omp.h>
+
 #include <functional>
 #include <string>
 #include <vector>
@@ -23,6 +25,19 @@ struct Series {
     for (const auto& r : rows) out.push_back(r.at(k));
     return out;
   }
+};
+
+// ctest runs two tests at a time on two cores: each SPH test uses one thread (the thread-count
+// test sets its own), restoring the previous setting when it ends.
+class SingleThread {
+ public:
+  SingleThread() : before_(omp_get_max_threads()) { omp_set_num_threads(1); }
+  ~SingleThread() { omp_set_num_threads(before_); }
+  SingleThread(const SingleThread&) = delete;
+  SingleThread& operator=(const SingleThread&) = delete;
+
+ private:
+  int before_;
 };
 
 // Steps `scene` until `end` (s), recording a probe row every `interval` (s); `each_step` runs

@@ -1,5 +1,231 @@
+// `wec run SCENE.toml`: validate a scene, run the SPH simulation with progress lines, write
+// DIR/run.h5 + run.xmf (docs/OUTPUT.md), checkpoint periodically and on SIGINT/SIGTERM, resume.
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "sph/input/parameter_dictionary.hpp"
+#include "sph/io/checkpoint.hpp"
+#include "sph/io/progress.hpp"
+#include "sph/io/run_writer.hpp"
+#include "sph/io/stop_request.hpp"
+#include "sph/scene/scene.hpp"
 #include "tools/wec/commands.hpp"
 
 namespace wec::cli {
-void register_sph_commands(CLI::App& /*app*/) {}
+
+namespace {
+
+namespace io = wec::sph::io;
+
+struct RunOptions {
+  std::string scene;
+  std::string out;
+  std::string resume;
+  int threads = 0;
+  double end_time = 0.0;
+  bool quiet = false;
+  std::vector<std::string> set;
+};
+
+// The next multiple of `interval` strictly after t (output times sit on a fixed grid, so a
+// resumed run writes rows at the same times as an uninterrupted one).
+double next_on_grid(double t, double interval) {
+  return (std::floor(t / interval * (1.0 + 1e-12) + 1e-9) + 1.0) * interval;
+}
+
+io::Checkpoint to_checkpoint(const sph::SimulationState& s) {
+  io::Checkpoint c;
+  c.time = s.time;
+  c.step = s.step;
+  c.reals = s.reals;
+  c.integers = s.integers;
+  return c;
+}
+sph::SimulationState from_checkpoint(const io::Checkpoint& c) {
+  sph::SimulationState s;
+  s.time = c.time;
+  s.step = c.step;
+  s.reals = c.reals;
+  s.integers = c.integers;
+  return s;
+}
+
+int run_scene(const RunOptions& opt) {
+  // ---- validate everything before any work ----
+  sph::Scene scene;
+  try {
+    scene = sph::load_scene(opt.scene, opt.set);
+  } catch (const input::InputError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  }
+  const double end_time = opt.end_time > 0.0 ? opt.end_time : scene.end_time;
+  if (opt.threads > 0) omp_set_num_threads(opt.threads);
+  const int threads = omp_get_max_threads();
+  const std::string dir =
+      !opt.resume.empty()
+          ? opt.resume
+          : (!opt.out.empty() ? opt.out
+                              : "out/" + std::filesystem::path(opt.scene).stem().string());
+  sph::Simulation& sim = *scene.simulation;
+  const auto& settings = sim.settings();
+  const auto probe_channels = scene.probes.channels();
+  const auto& out = scene.output;
+
+  // ---- output: a new run, or the continuation of one ----
+  double next_series = 0.0, next_snapshot = 0.0;
+  std::optional<io::RunWriter> writer;
+  const double t_start_run = [&] {
+    if (opt.resume.empty()) {
+      io::RunInfo info{
+          scene.text,       std::string(WECSPH_VERSION) + " (" + WECSPH_GIT_COMMIT + ")",
+          settings.dim,     settings.dp,
+          settings.h,       settings.eos.c0,
+          settings.eos.rho0};
+      std::vector<io::Channel> channels;
+      for (const auto& c : probe_channels) channels.push_back({c.name, c.units});
+      writer.emplace(io::RunWriter::create(dir, info, channels));
+      return 0.0;
+    }
+    const io::Checkpoint ck = io::read_checkpoint(dir);
+    sim.restore(from_checkpoint(ck));
+    next_series = ck.reals.at("output.next_series").at(0);
+    next_snapshot = ck.reals.at("output.next_snapshot").at(0);
+    writer.emplace(io::RunWriter::resume(dir, ck.time));
+    return ck.time;
+  }();
+
+  auto record = [&] {
+    const double t = sim.time();
+    if (t >= next_series) {
+      const auto values = scene.probes.measure(sim);
+      writer->append(t, values);
+      next_series = next_on_grid(t, out.series_interval);
+    }
+    if (out.snapshot_interval > 0.0 && t >= next_snapshot) {
+      const auto& p = sim.particles();
+      const auto pressure = sim.pressures();
+      writer->write_snapshot({t, p.dim, p.size(), p.position.data(), p.velocity.data(),
+                              p.density.data(), pressure.data(), p.kind.data()});
+      next_snapshot = next_on_grid(t, out.snapshot_interval);
+    }
+  };
+  auto checkpoint = [&] {
+    writer->flush();
+    io::Checkpoint ck = to_checkpoint(sim.save());
+    ck.reals["output.next_series"] = {next_series};
+    ck.reals["output.next_snapshot"] = {next_snapshot};
+    io::write_checkpoint(dir, ck);
+  };
+
+  if (!opt.quiet)
+    std::printf(
+        "wec run %s: %dD, %zu particles (%zu fluid), dp = %g m, h = %g m, c0 = %.4g m/s, "
+        "%s, %s; %d thread%s; output in %s/\n",
+        opt.scene.c_str(), settings.dim, sim.particles().size(), sim.fluid_count(), settings.dp,
+        settings.h, settings.eos.c0,
+        ("density diffusion " + sph::to_string(settings.model.diffusion)).c_str(),
+        ("viscosity " + sph::to_string(settings.model.viscosity)).c_str(), threads,
+        threads == 1 ? "" : "s", dir.c_str());
+  if (opt.resume.empty()) record();
+
+  // ---- the run ----
+  io::install_stop_handlers();
+  io::ProgressReporter progress(end_time, opt.quiet);
+  const auto wall0 = std::chrono::steady_clock::now();
+  auto last_checkpoint = wall0;
+  const long long step0 = sim.steps();
+  int stopped_by = 0;
+  while (sim.time() < end_time * (1.0 - 1e-12)) {
+    sim.step();
+    record();
+    progress.update(sim.time(), sim.steps(), sim.last_dt(), sim.particles().size());
+    if (io::stop_requested()) {
+      stopped_by = io::stop_signal();
+      break;
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (out.checkpoint_interval > 0.0 &&
+        std::chrono::duration<double>(now - last_checkpoint).count() >= out.checkpoint_interval) {
+      checkpoint();
+      last_checkpoint = now;
+    }
+  }
+  progress.finish();
+  checkpoint();  // always: a finished run can be continued with a later --end-time
+
+  // ---- summary ----
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const long long steps = sim.steps() - step0;
+  const double rate = wall > 0.0 ? static_cast<double>(steps) * sim.particles().size() / wall : 0.0;
+  writer->set_attribute("end_time", sim.time());
+  writer->set_attribute("steps", static_cast<double>(sim.steps()));
+  writer->set_attribute("wall_seconds", wall);
+  writer->set_attribute("threads", static_cast<double>(threads));
+  writer->set_attribute("particle_steps_per_second", rate);
+  writer->flush();
+  const auto last = scene.probes.measure(sim);
+  std::string finals;
+  for (std::size_t k = 0; k < probe_channels.size() && k < 6; ++k)
+    finals += fmt::format("{}{} = {:.5g} {}", k ? ", " : "", probe_channels[k].name, last[k],
+                          probe_channels[k].units);
+  std::printf(
+      "%s %s from t = %.4g s to t = %.4g s in %lld steps (mean dt %.3g s) and %.1f s of wall "
+      "time on %d thread%s: %.3g particle-steps/s with %zu particles. Wrote %s/run.h5 (%zu series "
+      "rows, %zu snapshots), %s/run.xmf and %s/checkpoint.h5.%s%s\n",
+      stopped_by ? "Stopped" : "Ran", opt.scene.c_str(), t_start_run, sim.time(), steps,
+      steps > 0 ? (sim.time() - t_start_run) / static_cast<double>(steps) : 0.0, wall, threads,
+      threads == 1 ? "" : "s", rate, sim.particles().size(), dir.c_str(), writer->rows(),
+      writer->snapshots(), dir.c_str(), dir.c_str(),
+      finals.empty() ? "" : " Last values: ", (finals + (finals.empty() ? "" : ".")).c_str());
+  if (stopped_by) {
+    std::printf("Stopped by signal %d; continue with: wec run %s --resume %s\n", stopped_by,
+                opt.scene.c_str(), dir.c_str());
+    return 128 + stopped_by;
+  }
+  return 0;
+}
+
+}  // namespace
+
+void register_sph_commands(CLI::App& app) {
+  auto opt = std::make_shared<RunOptions>();
+  CLI::App* run = app.add_subcommand("run", "Run an SPH scene (TOML, docs/SCENES.md)");
+  run->add_option("scene", opt->scene, "scene file")->required();
+  run->add_option("--out", opt->out, "output directory (default out/<scene name>)");
+  run->add_option("--threads", opt->threads, "OpenMP threads (default: all)")
+      ->check(CLI::PositiveNumber);
+  run->add_option("--end-time", opt->end_time, "simulated end time in s (default: time.end)")
+      ->check(CLI::PositiveNumber);
+  run->add_flag("--quiet", opt->quiet, "no progress lines");
+  run->add_option("--set", opt->set,
+                  "override a scene value, KEY=VALUE (e.g. domain.dp=0.002); repeatable")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  run->add_option("--resume", opt->resume, "continue the run in DIR from its checkpoint");
+  run->callback([opt] {
+    int status = 0;
+    try {
+      status = run_scene(*opt);
+    } catch (const input::InputError& e) {
+      std::fprintf(stderr, "%s\n", e.what());
+      throw CLI::RuntimeError(2);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "wec run: %s\n", e.what());
+      throw CLI::RuntimeError(1);
+    }
+    if (status != 0) throw CLI::RuntimeError(status);
+  });
+}
+
 }  // namespace wec::cli

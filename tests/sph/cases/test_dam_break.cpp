@@ -22,6 +22,7 @@ double t_of(double T) {
 // Front within 15% of the data over 1.5 <= T <= 3, never more than 5% behind (a = 30 dp), and no
 // particle through a wall until T = 4.5 (the front hits the far wall at T ~ 3.4).
 TEST(DamBreak2D, SurgeFrontFollowsMartinMoyce) {
+  scenetest::SingleThread one_thread;
   Scene scene = load_scene(scenetest::case_file("dam_break_2d.toml"), {"domain.dp=0.001905"});
   std::size_t worst_outside = 0;
   auto series = scenetest::run(scene, t_of(4.5), t_of(0.05), [&](const Simulation&) {
@@ -56,6 +57,7 @@ TEST(DamBreak2D, SurgeFrontFollowsMartinMoyce) {
 
 // Coarse resolution (a = 20 dp), until well after the front has hit the far wall and overturned.
 TEST(DamBreak2D, NoParticleLostAtCoarseResolution) {
+  scenetest::SingleThread one_thread;
   Scene scene = load_scene(scenetest::case_file("dam_break_2d.toml"), {"domain.dp=0.0028575"});
   std::size_t worst_outside = 0;
   double t_worst = -1;

@@ -27,6 +27,7 @@ double max_fluid_speed(const Simulation& sim) {
 }  // namespace
 
 TEST(StillWater2D, HydrostaticPressureAndRest) {
+  scenetest::SingleThread one_thread;
   Scene scene = load_scene(scenetest::case_file("still_water_2d.toml"), {"domain.dp=0.015"});
   const double g = 9.81, H = 0.3, rho0 = 1000.0;
   const double dp = scene.simulation->settings().dp;

@@ -1,0 +1,139 @@
+// Bad scene input: one line naming file:line:col and the key, exit status 2 from `wec run`, and
+// no work done (no output directory). One case per class of error.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "tests/sph/wec_process.hpp"
+
+using namespace wec::sph::scenetest;
+
+namespace {
+
+const char* kScene = R"(# small valid scene
+[domain]
+dim = 2
+dp = 0.01
+max_particles = 100000
+
+[tank]
+lower = [0.0, 0.0]
+upper = [0.4, 0.3]
+
+[fluid]
+density = 1000.0
+
+[[fluid.blocks]]
+lower = [0.0, 0.0]
+upper = [0.1, 0.2]
+
+[[bodies]]
+name = "step"
+shape = "box"
+lower = [0.3, 0.0]
+upper = [0.4, 0.05]
+
+[effects.viscosity]
+model = "monaghan1992"
+alpha = 0.1
+
+[[probes]]
+kind = "front"
+
+[time]
+end = 0.001
+cfl = 0.2
+)";
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) s.replace(at, from.size(), to);
+  return s;
+}
+
+struct Outcome {
+  ProcessResult result;
+  bool out_dir_exists;
+};
+
+Outcome run_scene_text(const std::string& name, const std::string& text) {
+  const auto dir = scratch_dir("bad_input_" + name);
+  const auto scene = dir / "scene.toml";
+  std::ofstream(scene) << text;
+  const auto out = dir / "out";
+  Outcome o;
+  o.result = run_wec("run '" + scene.string() + "' --quiet --out '" + out.string() + "'", dir);
+  o.out_dir_exists = std::filesystem::exists(out);
+  return o;
+}
+
+// One line, "FILE:LINE:COL: ... key ...", exit status 2, no output written.
+void expect_located_error(const std::string& name, const std::string& text, int line,
+                          const std::string& key) {
+  const Outcome o = run_scene_text(name, text);
+  SCOPED_TRACE(name + ": " + o.result.err);
+  EXPECT_EQ(o.result.status, 2);
+  EXPECT_FALSE(o.out_dir_exists);
+  ASSERT_FALSE(o.result.err.empty());
+  EXPECT_EQ(o.result.err.find('\n'), o.result.err.size() - 1) << "more than one line";
+  const std::regex located("scene\\.toml:" + std::to_string(line) + ":[0-9]+: ");
+  EXPECT_TRUE(std::regex_search(o.result.err, located)) << "expected line " << line;
+  EXPECT_NE(o.result.err.find(key), std::string::npos) << "expected key " << key;
+}
+
+}  // namespace
+
+TEST(BadInput, ValidSceneRuns) {
+  const Outcome o = run_scene_text("valid", kScene);
+  EXPECT_EQ(o.result.status, 0) << o.result.err;
+  EXPECT_TRUE(o.out_dir_exists);
+}
+
+TEST(BadInput, UnknownKey) {
+  expect_located_error("unknown", replace(kScene, "dim = 2\n", "dim = 2\ncolour = 3\n"), 4,
+                       "domain.colour");
+}
+
+TEST(BadInput, WrongType) {
+  expect_located_error("type", replace(kScene, "dp = 0.01", "dp = \"fine\""), 4, "domain.dp");
+}
+
+TEST(BadInput, MissingRequiredKey) {
+  expect_located_error("missing", replace(kScene, "end = 0.001\n", ""), 31, "time.end");
+}
+
+TEST(BadInput, NonPositiveDp) {
+  expect_located_error("dp", replace(kScene, "dp = 0.01", "dp = -0.01"), 4, "domain.dp");
+  expect_located_error("dp0", replace(kScene, "dp = 0.01", "dp = 0.0"), 4, "domain.dp");
+}
+
+TEST(BadInput, CflOutsideUnitInterval) {
+  expect_located_error("cfl", replace(kScene, "cfl = 0.2", "cfl = 1.5"), 33, "time.cfl");
+  expect_located_error("cfl0", replace(kScene, "cfl = 0.2", "cfl = 0.0"), 33, "time.cfl");
+}
+
+TEST(BadInput, FluidBlockOutsideTank) {
+  expect_located_error("outside",
+                       replace(kScene, "lower = [0.0, 0.0]\nupper = [0.1, 0.2]",
+                               "lower = [0.5, 0.0]\nupper = [0.6, 0.2]"),
+                       15, "fluid.blocks");
+}
+
+TEST(BadInput, FluidOverlapsWall) {
+  // through the tank's back wall
+  expect_located_error("wall",
+                       replace(kScene, "lower = [0.0, 0.0]\nupper = [0.1, 0.2]",
+                               "lower = [-0.05, 0.0]\nupper = [0.1, 0.2]"),
+                       15, "fluid.blocks");
+  // into the box body
+  expect_located_error("body", replace(kScene, "upper = [0.1, 0.2]", "upper = [0.35, 0.2]"), 15,
+                       "fluid.blocks");
+}
+
+TEST(BadInput, MoreParticlesThanMaxParticles) {
+  expect_located_error("max", replace(kScene, "max_particles = 100000", "max_particles = 500"), 5,
+                       "domain.max_particles");
+}
