@@ -145,9 +145,24 @@ void pair_loop(const CellList<Dim>& cells, const PairInput& in, const PairModel&
     double drho = 0.0, diff = 0.0, vmax = 0.0;
     double acc[Dim] = {};
     bool near_wall = false;
+    const auto& cell_i = cells.cell_of_sorted(i);
+
+    // a boundary particle with no fluid around has nothing to gather (most of a dry tank)
+    if (!fluid_i) {
+      bool wet = false;
+      cells.for_each_candidate_run(cell_i, [&](std::size_t b, std::size_t e) {
+        wet = wet || in.fluid_prefix[e] > in.fluid_prefix[b];
+      });
+      if (!wet) {
+        out.density_rate[i] = 0.0;
+        out.viscous_rate[i] = 0.0;
+        for (int d = 0; d < Dim; ++d) out.acceleration[i * Dim + d] = 0.0;
+        continue;
+      }
+    }
 
     // accumulate pair terms over the candidate runs, in cell order
-    cells.for_each_candidate_run(cells.cell_of_sorted(i), [&](std::size_t b, std::size_t e) {
+    cells.for_each_candidate_run(cell_i, [&](std::size_t b, std::size_t e) {
       for (std::size_t j = b; j < e; ++j) {
         const bool fluid_j = in.kind[j] == kFluid;
         if (!fluid_i && !fluid_j) continue;  // boundary particles interact with fluid only

@@ -5,6 +5,7 @@
 // outputs and visits its neighbours in the cell list's fixed order, so results do not depend on
 // the number of threads.
 #include <cstddef>
+#include <cstdint>
 
 #include "sph/core/cell_list.hpp"
 #include "sph/core/pair_models.hpp"
@@ -20,7 +21,10 @@ struct PairInput {
   const double* pressure = nullptr;
   const double* sound_speed = nullptr;
   const int* kind = nullptr;  // ParticleKind
-  double mass = 0.0;          // every particle has the same mass
+  // fluid_prefix[k]: fluid particles among sorted [0, k) (n + 1 entries); lets a boundary
+  // particle with no fluid in its cells skip its candidates entirely
+  const std::uint32_t* fluid_prefix = nullptr;
+  double mass = 0.0;  // every particle has the same mass
   double h = 0.0;
   double c0 = 0.0;
   double rho0 = 0.0;

@@ -154,8 +154,13 @@ void Simulation::compute_rates() {
     pressure_[i] = eos.pressure(p_.density[i]);
     sound_[i] = eos.sound_speed(p_.density[i]);
   }
+  fluid_prefix_.resize(n + 1);
+  fluid_prefix_[0] = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    fluid_prefix_[i + 1] = fluid_prefix_[i] + (p_.kind[i] == static_cast<int>(ParticleKind::fluid));
   PairInput in;
   in.n = n;
+  in.fluid_prefix = fluid_prefix_.data();
   in.position = p_.position.data();
   in.velocity = p_.velocity.data();
   in.density = p_.density.data();

@@ -110,6 +110,7 @@ class Simulation {
   std::vector<double> pressure_, sound_, density_rate_, acceleration_, viscous_rate_;
   std::vector<double> position_n_, velocity_n_, density_n_;  // state at t_n during a step
   std::vector<double> reference_position_;  // by id, dim per particle: body particles at t = 0
+  std::vector<std::uint32_t> fluid_prefix_;
   std::vector<std::size_t> order_;
   std::vector<double> scratch_real_;
   std::vector<std::int64_t> scratch_int64_;
