@@ -15,7 +15,11 @@ read from run.h5's root attribute `pair_evaluations` when the run writes one; ot
 estimated as (ordered pairs closer than 2h in the run's snapshots, count_pairs.py) x steps x
 `--wec-evaluations-per-step`, and the report says so.
 
-Example (the figures in docs/PERFORMANCE.md):
+The figures in docs/PERFORMANCE.md (a busy machine: 200 PySPH steps instead of 0.6 s):
+  /usr/bin/python3 tools/bench/bench_sph.py --only pysph,wec2d --repeats 2 --pysph-steps 200 \
+      --pysph-count-every 100 --end-2d 0.001 --json /tmp/b2d.json
+  /usr/bin/python3 tools/bench/bench_sph.py --only wec3d --repeats 1 --end-3d 0.00025
+The issue's full comparison (PySPH over its first 0.6 s of simulated time, 3 repetitions):
   /usr/bin/python3 tools/bench/bench_sph.py --repeats 3 --json /tmp/bench_sph.json
 """
 import argparse
@@ -82,7 +86,7 @@ def first(attrs, names):
 def run_wec(args, scene, dp, threads, end_time):
     work = tempfile.mkdtemp(prefix='wec_bench_')
     scene_path = os.path.join(work, os.path.basename(scene))
-    scene_with(os.path.join(ROOT, scene), dp, scene_path)
+    scene_with(scene if os.path.isabs(scene) else os.path.join(ROOT, scene), dp, scene_path)
     out_dir = os.path.join(work, 'out')
     cmd = [args.wec, 'run', scene_path, '--out', out_dir, '--threads', str(threads),
            '--end-time', repr(end_time), '--quiet']
@@ -138,16 +142,21 @@ def main():
     p = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     p.add_argument('--repeats', type=int, default=3)
     p.add_argument('--wec', default=os.path.join(ROOT, 'build', 'tools', 'wec'))
-    p.add_argument('--only', choices=['pysph', 'wec', 'all'], default='all')
+    p.add_argument('--only', default='pysph,wec2d,wec3d',
+                   help='comma list of the groups to run: pysph, wec2d, wec3d')
     p.add_argument('--pysph-dx', type=float, default=0.0068, help='50 780 particles')
     p.add_argument('--pysph-tf', type=float, default=0.6, help='simulated time (s)')
     p.add_argument('--pysph-steps', type=int, default=0,
                    help='stop after this many steps (0: run the whole --pysph-tf)')
     p.add_argument('--pysph-count-every', type=int, default=2000)
+    p.add_argument('--scene-2d', default='cases/dam_break_2d.toml')
+    p.add_argument('--scene-3d', default='cases/dam_break_3d.toml',
+                   help='falls back to tools/bench/dam_break_3d_bench.toml when absent')
     p.add_argument('--dp-2d', type=float, default=0.05715 / 148, help='a/148: about 50 000')
     p.add_argument('--end-2d', type=float, default=0.02, help='simulated time of a 2D run (s)')
     p.add_argument('--dp-3d', type=float, default=0.0, help='0: the scene file\'s own dp')
-    p.add_argument('--end-3d', type=float, default=0.005, help='simulated time of a 3D run (s)')
+    p.add_argument('--end-3d', type=float, default=0.0005,
+                   help='simulated time of a 3D run (s); 0 skips 3D')
     p.add_argument('--threads', default='1,2')
     p.add_argument('--wec-evaluations-per-step', type=int, default=2)
     p.add_argument('--json', help='write every run and the medians here')
@@ -155,29 +164,34 @@ def main():
 
     threads = [int(t) for t in args.threads.split(',')]
     jobs = []
-    if args.only in ('pysph', 'all'):
+    groups = set(args.only.split(','))
+    if 'pysph' in groups:
         jobs.append(('pysph-2d', lambda: run_pysph(args, 2)))
-    if args.only in ('wec', 'all'):
+    if 'wec2d' in groups:
         for t in threads:
             jobs.append(('wec-2d-%dt' % t,
-                         lambda t=t: run_wec(args, 'cases/dam_break_2d.toml', args.dp_2d, t,
-                                             args.end_2d)))
-        scene3 = os.path.join(ROOT, 'cases/dam_break_3d.toml')
-        if os.path.exists(scene3):
-            dp3 = args.dp_3d or float(re.search(r'(?m)^\s*dp\s*=\s*([0-9.eE+-]+)',
-                                                open(scene3).read()).group(1))
+                         lambda t=t: run_wec(args, args.scene_2d, args.dp_2d, t, args.end_2d)))
+    if 'wec3d' in groups:
+        scene3 = os.path.join(ROOT, args.scene_3d)
+        if not os.path.exists(scene3):
+            scene3 = os.path.join(HERE, 'dam_break_3d_bench.toml')
+            print('%s not found: 3D rows use %s' % (args.scene_3d, scene3), file=sys.stderr)
+        dp3 = args.dp_3d or float(re.search(r'(?m)^\s*dp\s*=\s*([0-9.eE+-]+)',
+                                            open(scene3).read()).group(1))
+        if args.end_3d > 0:
             for t in threads:
                 jobs.append(('wec-3d-%dt' % t,
-                             lambda t=t: run_wec(args, 'cases/dam_break_3d.toml', dp3, t,
-                                                 args.end_3d)))
-        else:
-            print('cases/dam_break_3d.toml not found: 3D rows skipped', file=sys.stderr)
+                             lambda t=t: run_wec(args, scene3, dp3, t, args.end_3d)))
 
     info = dict(machine_before=machine())
     runs = {name: [] for name, _ in jobs}
     for rep in range(args.repeats):
         for name, job in jobs:
-            r = job()
+            try:
+                r = job()
+            except (RuntimeError, subprocess.CalledProcessError) as e:
+                print('%-10s rep %d failed: %s' % (name, rep, e), file=sys.stderr, flush=True)
+                continue
             r['load_average'] = os.getloadavg()
             runs[name].append(r)
             print('%-10s rep %d: %d particles, %d steps, %.2f s, %.3g particle-steps/s, %s pairs/s'
