@@ -63,9 +63,10 @@ void HingeMotion::correct(double /*t*/, double dt, const Load& fluid) {
 
 Kinematics HingeMotion::kinematics() const {
   Kinematics k;
-  k.cog0 = spec_.mass.cog;
-  k.rotation = axis_rotation(axis_, stage_theta_);
-  k.cog = k.rotation * (spec_.mass.cog - spec_.point) + spec_.point;
+  const Eigen::Vector3d arm = spec_.mass.cog - spec_.point;
+  k.cog0 = axis_rotation(axis_, spec_.particle_angle) * arm + spec_.point;
+  k.rotation = axis_rotation(axis_, stage_theta_ - spec_.particle_angle);
+  k.cog = axis_rotation(axis_, stage_theta_) * arm + spec_.point;
   k.omega = stage_omega_ * axis_;
   k.velocity = k.omega.cross(k.cog - spec_.point);
   return k;

@@ -15,6 +15,9 @@ struct HingeSpec {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitY();
   double theta0 = 0.0;  // initial angle from the reference (as-built) pose, rad
   double omega0 = 0.0;  // rad/s
+  // Angle of the pose the body's particles were generated in (the solver's reference
+  // configuration): usually theta0, so a body released from theta0 starts without a jump.
+  double particle_angle = 0.0;
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};
   PtoSpec pto;
 };

@@ -5,7 +5,7 @@ namespace wec::sph {
 PrescribedMotion::PrescribedMotion(const PrescribedSpec& spec)
     : spec_(spec), dir_(unit_or_throw(spec.direction, "prescribed motion direction")) {
   if (!spec.law) throw MotionError("prescribed motion: no motion law given");
-  if (!(spec.mass.mass > 0.0)) throw MotionError("prescribed motion: mass must be positive");
+  if (!(spec.mass.mass >= 0.0)) throw MotionError("prescribed motion: mass must not be negative");
   const double d = dir_.cross(spec.mass.cog - spec.point).norm();
   inertia_ = dir_.dot(spec.mass.inertia * dir_) + spec.mass.mass * d * d;
 }

@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include "sph/bodies/motion_builder.hpp"
+#include "sph/geometry/shapes_from_scene.hpp"
 #include "sph/scene/scene_context.hpp"
 
 namespace wec::sph {
@@ -35,13 +37,17 @@ BodyParticles build_body_particles(const std::string& shape, const input::Sectio
         }
     return out;
   }
-  body.fail("shape", fmt::format("unknown shape '{}' (known: 'box')", shape));
+  if (auto particles = build_shape_particles(shape, body, ctx)) return std::move(*particles);
+  body.fail("shape",
+            fmt::format("unknown shape '{}' (known: 'box', {})", shape, scene_shape_names()));
 }
 
 std::unique_ptr<BodyMotion> build_body_motion(const std::string& motion, const input::Section& body,
-                                              const SceneContext& /*ctx*/) {
+                                              const SceneContext& ctx) {
   if (motion == "fixed") return std::make_unique<FixedMotion>();
-  body.fail("motion", fmt::format("unknown motion '{}' (known: 'fixed')", motion));
+  if (auto m = build_rigid_motion(motion, body, ctx)) return m;
+  body.fail("motion",
+            fmt::format("unknown motion '{}' (known: 'fixed', {})", motion, rigid_motion_names()));
 }
 
 }  // namespace wec::sph

@@ -1,10 +1,11 @@
 // [effects]: each sub-table a scene declares builds one effect; an effect it does not declare is
 // not built (the pair loop is compiled without it).
 #include "sph/scene/scene_context.hpp"
+#include "sph/waves/damping_zone_effect.hpp"
 
 namespace wec::sph {
 
-Effects build_effects(const std::optional<input::Section>& effects, const SceneContext& /*ctx*/) {
+Effects build_effects(const std::optional<input::Section>& effects, const SceneContext& ctx) {
   Effects out;
   if (!effects) return out;
   if (auto d = effects->section_if("density_diffusion")) {
@@ -24,6 +25,8 @@ Effects build_effects(const std::optional<input::Section>& effects, const SceneC
     }
   }
   // Per-step particle effects (damping zones, ...) are added here, each from its own sub-table.
+  if (auto z = effects->section_if("damping_zone"))
+    out.particle_effects.push_back(build_damping_zone(*z, ctx));
   return out;
 }
 

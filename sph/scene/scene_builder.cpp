@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "sph/bodies/body_probe.hpp"
 #include "sph/probes/global_probes.hpp"
 #include "sph/probes/point_probes.hpp"
 #include "sph/scene/scene.hpp"
@@ -198,8 +199,8 @@ Scene build_scene(input::Dictionary& dictionary) {
 
   // ---- probes ----
   for (const Section& pr : root.sections("probes")) {
-    const std::string kind =
-        pr.choice("kind", {"surface_elevation", "pressure", "front", "energy", "density"}, "");
+    const std::string kind = pr.choice(
+        "kind", {"surface_elevation", "pressure", "front", "energy", "density", "body"}, "");
     if (kind == "surface_elevation") {
       const auto at = pr.numbers("position", udim - 1);
       std::array<double, 2> xy{at[0], udim == 3 ? at[1] : 0.0};
@@ -215,6 +216,16 @@ Scene build_scene(input::Dictionary& dictionary) {
       scene.probes.add(std::make_unique<EnergyProbe>(pr.string("prefix", "")));
     } else if (kind == "density") {
       scene.probes.add(std::make_unique<DensityRangeProbe>(pr.string("prefix", "")));
+    } else if (kind == "body") {  // a moving body's series (sph/bodies/body_probe.hpp)
+      const std::string name = pr.string("body");
+      std::size_t index = 0;
+      for (; index < pending.size() && pending[index].name != name; ++index) {
+      }
+      if (index == pending.size())
+        pr.fail("body", fmt::format("there is no body named '{}'", name));
+      // body 0 of the simulation is the tank, so scene body k is simulation body k + 1
+      scene.probes.add(
+          std::make_unique<BodyProbe>(name, index + 1, pending[index].motion->channels()));
     }
   }
   {
@@ -264,6 +275,13 @@ Scene build_scene(input::Dictionary& dictionary) {
   Particles particles;
   particles.dim = dim;
   const double zero[3] = {0, 0, 0};
+  auto inside_a_solid = [&](const double* x) {
+    const Eigen::Vector3d w =
+        dim == 2 ? Eigen::Vector3d(x[0], 0, x[1]) : Eigen::Vector3d(x[0], x[1], x[2]);
+    for (const auto& pb : pending)
+      if (pb.particles.solid && pb.particles.solid->sdf(w) < 0.0) return true;
+    return false;
+  };
   for (const auto& b : blocks) {
     for (long long k = 0; k < b.count[2]; ++k)
       for (long long j = 0; j < b.count[1]; ++j)
@@ -272,6 +290,7 @@ Scene build_scene(input::Dictionary& dictionary) {
           double x[3];
           for (int d = 0; d < dim; ++d)
             x[d] = b.lower[d] + (idx[d] + 0.5) * (b.upper[d] - b.lower[d]) / b.count[d];
+          if (inside_a_solid(x)) continue;  // fluid is cut around shaped bodies
           const double depth_here = b.surface - x[dim - 1];
           const double rho = b.hydrostatic ? ctx.eos.density(rho0 * gmag * depth_here) : rho0;
           particles.add(x, b.velocity.data(), rho, ParticleKind::fluid, -1);
@@ -306,9 +325,19 @@ Scene build_scene(input::Dictionary& dictionary) {
     b.first_id = static_cast<std::int64_t>(particles.size());
     const bool active = pb.motion->moves() || pb.motion->needs_load();
     const int index = static_cast<int>(bodies.size());
-    for (std::size_t k = 0; k < pb.particles.position.size() / udim; ++k)
-      particles.add(&pb.particles.position[k * udim], zero, rho0,
-                    active ? ParticleKind::body : ParticleKind::wall, index);
+    for (std::size_t k = 0; k < pb.particles.position.size() / udim; ++k) {
+      // under a hydrostatic block a body particle starts at the hydrostatic density, as the
+      // tank walls do, so a floating body does not first sink to compress its particles
+      const double* x = &pb.particles.position[k * udim];
+      double rho = rho0;
+      for (const auto& blk : blocks) {
+        bool below = blk.hydrostatic && x[dim - 1] < blk.surface;
+        for (int d = 0; d < dim - 1; ++d)
+          below = below && x[d] > blk.lower[d] && x[d] < blk.upper[d];
+        if (below) rho = std::max(rho, ctx.eos.density(rho0 * gmag * (blk.surface - x[dim - 1])));
+      }
+      particles.add(x, zero, rho, active ? ParticleKind::body : ParticleKind::wall, index);
+    }
     b.count = particles.size() - static_cast<std::size_t>(b.first_id);
     b.motion = std::move(pb.motion);
     bodies.push_back(std::move(b));

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "sph/core/simulation.hpp"
+#include "sph/geometry/shapes.hpp"
 #include "sph/scene/scene.hpp"
 
 namespace wec::sph {
@@ -23,6 +24,8 @@ struct BodyParticles {
   std::vector<double> position;
   std::array<double, 3> solid_lower{}, solid_upper{};
   bool check_fluid_overlap = true;
+  // A shaped solid (sph/geometry/shapes.hpp): fluid lattice points inside it are not created.
+  std::shared_ptr<const geometry::Shape> solid;
 };
 
 // Extension points, one function per kind of entry. To add a shape, a motion or an effect, add a

@@ -1,0 +1,219 @@
+#include "sph/bodies/motion_builder.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "sph/bodies/free_motion.hpp"
+#include "sph/bodies/hinge_motion.hpp"
+#include "sph/bodies/prescribed_motion.hpp"
+#include "sph/bodies/rigid_body_motion.hpp"
+#include "sph/bodies/slider_motion.hpp"
+#include "sph/scene/scene_context.hpp"
+#include "sph/waves/piston_wavemaker.hpp"
+#include "sph/waves/wave_theory.hpp"
+
+namespace wec::sph {
+
+using input::Range;
+using input::Section;
+
+Eigen::Vector3d scene_vector(const Section& s, const std::string& key, int dim) {
+  const auto v = s.numbers(key, static_cast<std::size_t>(dim));
+  return dim == 2 ? Eigen::Vector3d(v[0], 0.0, v[1]) : Eigen::Vector3d(v[0], v[1], v[2]);
+}
+
+Eigen::Vector3d scene_vector(const Section& s, const std::string& key, int dim,
+                             const Eigen::Vector3d& fallback) {
+  return s.has(key) ? scene_vector(s, key, dim) : fallback;
+}
+
+const char* rigid_motion_names() {
+  return "'prescribed', 'hinge', 'slider', 'free'";
+}
+
+namespace {
+
+// In 2D a rotation is about y, θ > 0 counter-clockwise in the (x, z) plane (lifts a float that
+// lies down-wave of its hinge): the axis is −y. In 3D the scene gives the axis (default −y).
+Eigen::Vector3d rotation_axis(const Section& s, int dim) {
+  const Eigen::Vector3d minus_y(0, -1, 0);
+  if (dim == 2) return minus_y;
+  const Eigen::Vector3d a = scene_vector(s, "axis", 3, minus_y);
+  if (!(a.norm() > 0.0)) s.fail("axis", "must be a non-zero vector");
+  return a.normalized();
+}
+
+Eigen::Vector3d direction(const Section& s, const std::string& key, int dim,
+                          const Eigen::Vector3d& fallback) {
+  const Eigen::Vector3d d = scene_vector(s, key, dim, fallback);
+  if (!(d.norm() > 0.0)) s.fail(key, "must be a non-zero vector");
+  return d.normalized();
+}
+
+// optional: prescribed bodies (mass only enters the holding load); a slider needs no inertia.
+MassProperties mass_properties(const Section& body, const SceneContext& ctx, bool optional,
+                               bool need_inertia = true) {
+  MassProperties m;
+  m.mass = optional ? body.number("mass", 0.0, Range::non_negative())
+                    : body.number("mass", Range::positive());
+  m.cog = optional ? scene_vector(body, "cog", ctx.dim, Eigen::Vector3d::Zero())
+                   : scene_vector(body, "cog", ctx.dim);
+  if (ctx.dim == 3 && body.has("inertia_diagonal")) {
+    const auto d = body.numbers("inertia_diagonal", 3, Range::positive());
+    m.inertia = Eigen::Vector3d(d[0], d[1], d[2]).asDiagonal();
+  } else {
+    const double i = optional || !need_inertia ? body.number("inertia", 0.0, Range::non_negative())
+                                               : body.number("inertia", Range::positive());
+    m.inertia = Eigen::Matrix3d::Identity() * i;
+  }
+  return m;
+}
+
+Eigen::Vector3d gravity_of(const SceneContext& ctx) {
+  const auto& g = ctx.gravity;
+  return ctx.dim == 2 ? Eigen::Vector3d(g[0], 0.0, g[1]) : Eigen::Vector3d(g[0], g[1], g[2]);
+}
+
+Ramp::Kind ramp_kind(const Section& s) {
+  return Ramp::parse(s.choice("ramp", {"cosine", "linear"}, "cosine"));
+}
+
+std::shared_ptr<const MotionLaw> motion_law(const Section& s) {
+  const std::string law = s.choice("law", {"sine", "table", "piston"}, "sine");
+  if (law == "sine") {
+    const double period = s.number("period", Range::positive());
+    const Harmonic h{s.number("amplitude"), 1, s.number("phase", 0.0)};
+    return std::make_shared<RampedHarmonics>(
+        2.0 * M_PI / period, std::vector<Harmonic>{h},
+        Ramp{ramp_kind(s), s.number("ramp_time", 0.0, Range::non_negative())},
+        s.number("start", 0.0, Range::non_negative()));
+  }
+  if (law == "table") {
+    const auto t = s.numbers("time");
+    const auto v = s.numbers("value");
+    if (t.size() != v.size()) s.fail("value", "must have as many entries as 'time'");
+    try {
+      return std::make_shared<TabulatedLaw>(t, v);
+    } catch (const MotionError& e) {
+      s.fail("time", e.what());
+    }
+  }
+  waves::PistonWavemakerSpec p;
+  p.H = s.number("H", Range::positive());
+  p.T = s.number("T", Range::positive());
+  p.depth = s.number("depth", Range::positive());
+  p.phase = s.number("phase", 0.0);
+  p.second_order = s.boolean("second_order", true);
+  p.ramp_periods = s.number("ramp_periods", 2.0, Range::non_negative());
+  p.ramp = ramp_kind(s);
+  p.start = s.number("start", 0.0, Range::non_negative());
+  p.allow_breaking = s.boolean("allow_breaking", false);
+  try {
+    return waves::piston_paddle_law(p);
+  } catch (const waves::WaveError& e) {
+    s.fail("H", e.what());
+  }
+}
+
+PtoSpec pto_spec(const std::optional<Section>& s, int dim) {
+  PtoSpec p;
+  if (!s) return p;
+  const std::string kind = s->choice("kind", {"linear", "rotary", "none"}, "linear");
+  p.kind = kind == "linear"   ? PtoSpec::Kind::Linear
+           : kind == "rotary" ? PtoSpec::Kind::Rotary
+                              : PtoSpec::Kind::None;
+  p.damping = s->number("C", 0.0, Range::non_negative());
+  if (p.kind == PtoSpec::Kind::Linear) {
+    p.support = scene_vector(*s, "support", dim);
+    p.arm_point = scene_vector(*s, "arm_point", dim);
+  }
+  p.stiffness = s->number("stiffness", 0.0, Range::non_negative());
+  p.stiffness_angle = s->number("stiffness_angle", 0.0);
+  if (auto stops = s->numbers_if("end_stops", 2)) {
+    if (!((*stops)[0] < (*stops)[1]))
+      s->fail("end_stops", "needs [theta_min, theta_max], min < max");
+    p.end_stops = std::make_pair((*stops)[0], (*stops)[1]);
+  }
+  return p;
+}
+
+std::unique_ptr<RigidMotion> make(const std::string& motion, const Section& body,
+                                  const SceneContext& ctx) {
+  const int dim = ctx.dim;
+  if (motion == "prescribed") {
+    const Section s = body.section("prescribed");
+    PrescribedSpec p;
+    p.mass = mass_properties(body, ctx, true);
+    p.gravity = gravity_of(ctx);
+    const std::string kind = s.choice("kind", {"translation", "rotation"}, "translation");
+    if (kind == "translation") {
+      p.kind = PrescribedSpec::Kind::Translation;
+      p.direction = direction(s, "direction", dim, Eigen::Vector3d::UnitX());
+    } else {
+      p.kind = PrescribedSpec::Kind::Rotation;
+      p.direction = rotation_axis(s, dim);
+      p.point = scene_vector(s, "point", dim);
+    }
+    p.law = motion_law(s);
+    return std::make_unique<PrescribedMotion>(p);
+  }
+  if (motion == "hinge") {
+    const Section s = body.section("hinge");
+    HingeSpec p;
+    p.mass = mass_properties(body, ctx, false);
+    p.gravity = gravity_of(ctx);
+    p.point = scene_vector(s, "point", dim);
+    p.axis = rotation_axis(s, dim);
+    p.theta0 = s.number("theta0", 0.0, Range::closed(-M_PI, M_PI));
+    p.particle_angle = p.theta0;  // the shape builder generates the particles at theta0
+    p.omega0 = s.number("omega0", 0.0);
+    p.pto = pto_spec(body.section_if("pto"), dim);
+    try {
+      return std::make_unique<HingeMotion>(p);
+    } catch (const MotionError& e) {
+      body.fail("pto", e.what());
+    }
+  }
+  if (motion == "slider") {
+    const auto s = body.section_if("slider");
+    SliderSpec p;
+    p.mass = mass_properties(body, ctx, false, false);
+    p.gravity = gravity_of(ctx);
+    if (s) {
+      p.direction = direction(*s, "direction", dim, Eigen::Vector3d::UnitZ());
+      p.v0 = s->number("velocity0", 0.0);
+    } else {
+      p.direction = Eigen::Vector3d::UnitZ();
+    }
+    return std::make_unique<SliderMotion>(p);
+  }
+  if (motion == "free") {
+    const auto s = body.section_if("free");
+    FreeSpec p;
+    p.dim = dim;
+    p.mass = mass_properties(body, ctx, false);
+    p.gravity = gravity_of(ctx);
+    if (s) {
+      p.velocity0 = scene_vector(*s, "velocity0", dim, Eigen::Vector3d::Zero());
+      if (dim == 2) {
+        p.omega0 = Eigen::Vector3d(0, -s->number("omega0", 0.0), 0);  // counter-clockwise > 0
+      } else {
+        p.omega0 = scene_vector(*s, "omega0", 3, Eigen::Vector3d::Zero());
+      }
+    }
+    return std::make_unique<FreeMotion>(p);
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+std::unique_ptr<BodyMotion> build_rigid_motion(const std::string& motion, const Section& body,
+                                               const SceneContext& ctx) {
+  auto m = make(motion, body, ctx);
+  if (!m) return nullptr;
+  return std::make_unique<RigidBodyMotion>(motion, std::move(m));
+}
+
+}  // namespace wec::sph

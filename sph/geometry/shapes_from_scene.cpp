@@ -1,0 +1,89 @@
+#include "sph/geometry/shapes_from_scene.hpp"
+
+#include <cmath>
+
+#include "sph/bodies/motion_builder.hpp"
+#include "sph/geometry/fill.hpp"
+#include "sph/scene/scene_context.hpp"
+
+namespace wec::sph {
+
+using input::Range;
+using input::Section;
+
+const char* scene_shape_names() {
+  return "'float', 'wedge', 'sphere', 'cylinder'";
+}
+
+geometry::ShapePtr build_scene_shape(const std::string& shape, const Section& body, int dim) {
+  try {
+    if (shape == "float") {
+      // the pitching float of wec::geometry::DeviceGeometry: same keys as the [device] table
+      geometry::FloatBody f;
+      f.radius = body.number("radius", Range::positive());
+      f.cylinder_height = body.number("cylinder_height", Range::positive());
+      f.sphere_centre = scene_vector(body, "sphere_centre", dim);
+      f.hinge = scene_vector(body, "arm_hinge", dim);
+      f.arm_radius = body.number("arm_radius", 0.0, Range::non_negative());
+      return geometry::float_body(f);
+    }
+    if (shape == "wedge") {
+      geometry::WedgeSection w;
+      const Eigen::Vector3d keel = scene_vector(body, "keel", dim);
+      w.keel = Eigen::Vector2d(keel.x(), keel.z());
+      w.deadrise = body.number("deadrise_deg", Range::open_closed(0.0, 89.0)) * M_PI / 180.0;
+      w.breadth = body.number("breadth", Range::positive());
+      w.side_height = body.number("side_height", 0.0, Range::non_negative());
+      if (dim == 2) return geometry::wedge(w);
+      const double half = 0.5 * body.number("length", Range::positive());
+      return geometry::wedge(w, keel.y() - half, keel.y() + half);
+    }
+    if (shape == "sphere") {  // a disc in 2D
+      return geometry::sphere(scene_vector(body, "centre", dim),
+                              body.number("radius", Range::positive()));
+    }
+    if (shape == "cylinder") {  // axis end points; in 2D its section is a rectangle
+      return geometry::cylinder(scene_vector(body, "end_a", dim), scene_vector(body, "end_b", dim),
+                                body.number("radius", Range::positive()));
+    }
+  } catch (const geometry::ShapeError& e) {
+    body.fail("shape", e.what());
+  }
+  return nullptr;
+}
+
+std::optional<BodyParticles> build_shape_particles(const std::string& shape, const Section& body,
+                                                   const SceneContext& ctx) {
+  auto solid = build_scene_shape(shape, body, ctx.dim);
+  if (!solid) return std::nullopt;
+  // a hinged body released from theta0 is generated in that pose (the fluid is cut around it)
+  if (body.string("motion", "fixed") == "hinge") {
+    const Section h = body.section("hinge");
+    const double theta0 = h.number("theta0", 0.0);
+    const Eigen::Vector3d axis =
+        ctx.dim == 2 ? Eigen::Vector3d(0, -1, 0)
+                     : scene_vector(h, "axis", 3, Eigen::Vector3d(0, -1, 0)).normalized();
+    if (theta0 != 0.0)
+      solid = geometry::rotated_about(solid, scene_vector(h, "point", ctx.dim), axis, theta0);
+  }
+  const geometry::Lattice lattice = geometry::Lattice::centred(ctx.dim, ctx.dp);
+  const long long layers =
+      body.integer("layers", geometry::boundary_layers(ctx.h, ctx.dp), Range::closed(1, 100));
+  const auto points = geometry::fill_shell(*solid, lattice, static_cast<double>(layers) * ctx.dp);
+  if (points.empty()) body.fail("shape", "the solid holds no particle at this dp");
+  BodyParticles out;
+  const geometry::Aabb b = solid->bounds();
+  for (const auto& p : points) {
+    out.position.push_back(p.x());
+    if (ctx.dim == 3) out.position.push_back(p.y());
+    out.position.push_back(p.z());
+  }
+  const Eigen::Vector3d lo = b.lo, hi = b.hi;
+  out.solid_lower = {lo.x(), ctx.dim == 3 ? lo.y() : lo.z(), lo.z()};
+  out.solid_upper = {hi.x(), ctx.dim == 3 ? hi.y() : hi.z(), hi.z()};
+  out.check_fluid_overlap = false;  // the fluid is cut around the solid instead
+  out.solid = solid;
+  return out;
+}
+
+}  // namespace wec::sph

@@ -1,0 +1,87 @@
+// SPH runs with moving bodies at quick resolutions (issue 3 tests): the hinged 2D float in still
+// water, a PTO-damped hinge's energy bookkeeping, a huge PTO damping, the wave maker's paddle.
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "sph/bodies/pto.hpp"
+#include "sph/input/parameter_dictionary.hpp"
+#include "tests/sph/scene_run.hpp"
+
+using namespace wec::sph;
+namespace st = wec::sph::scenetest;
+
+namespace {
+std::string read(const std::string& file) {
+  std::ifstream in(file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The still-water float scene with `theta0`, an optional PTO table appended, ending at `end`.
+Scene float_scene(double theta0, const std::string& pto, double end) {
+  std::string text = read(st::case_file("wavestar_still_2d.toml"));
+  const std::string key = "theta0 = 0.0";
+  const auto at = text.find(key);
+  EXPECT_NE(at, std::string::npos);
+  text.replace(at, key.size(), "theta0 = " + std::to_string(theta0));
+  text += "\n" + pto;
+  auto d = wec::input::Dictionary::from_string(text, "wavestar_still_2d.toml");
+  d->set("time.end=" + std::to_string(end));
+  return build_scene(*d);
+}
+
+void expect_healthy(const Simulation& sim) {
+  const Particles& p = sim.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    ASSERT_TRUE(std::isfinite(p.density[i]));
+    for (int d = 0; d < p.dim; ++d) ASSERT_TRUE(std::isfinite(p.position[i * p.dim + d]));
+  }
+}
+}  // namespace
+
+TEST(BodyScenes, HingedFloatStaysAtItsStillWaterEquilibrium2D) {
+  st::SingleThread one;
+  Scene scene = float_scene(0.0, "", 5.0);
+  const auto s = st::run(scene, 5.0, 0.05);
+  const auto theta = s.column("float.theta");
+  double worst = 0.0;
+  for (double t : theta) worst = std::max(worst, std::abs(t));
+  RecordProperty("max_abs_theta_deg", std::to_string(worst * 180 / M_PI));
+  EXPECT_LT(worst * 180 / M_PI, 0.5);
+  expect_healthy(*scene.simulation);
+}
+
+TEST(BodyScenes, PtoEnergyEqualsTheIntegralOfCvr2) {
+  st::SingleThread one;
+  const std::string pto =
+      "[bodies.pto]\nkind = \"linear\"\nC = 2e4\nsupport = [3.402, 2.518]\n"
+      "arm_point = [3.11880307, 1.976488051]\n";
+  Scene scene = float_scene(0.08, pto, 2.0);
+  const auto s = st::run(scene, 2.0, 0.005);
+  const auto power = s.column("float.pto_power");
+  const auto energy = s.column("float.pto_energy");
+  ASSERT_GT(energy.back(), 0.0);
+  EXPECT_NEAR(time_integral(s.time, power) / energy.back(), 1.0, 0.01);
+  // the damper took out a real share of the initial potential energy
+  const auto theta = s.column("float.theta");
+  EXPECT_LT(std::abs(theta.back()), 0.08);
+  expect_healthy(*scene.simulation);
+}
+
+TEST(BodyScenes, HugePtoDampingHoldsTheFloat) {
+  st::SingleThread one;
+  const std::string pto =
+      "[bodies.pto]\nkind = \"linear\"\nC = 1e9\nsupport = [3.402, 2.518]\n"
+      "arm_point = [3.11880307, 1.976488051]\n";
+  Scene scene = float_scene(0.05, pto, 1.0);
+  const auto s = st::run(scene, 1.0, 0.01);
+  for (double t : s.column("float.theta")) EXPECT_NEAR(t, 0.05, 1e-3);
+  // fluid density within ±3% of rho0 (hydrostatic compression at 3 m is about 1%)
+  for (double r : s.column("density_max")) EXPECT_LT(r, 1030.0);
+  for (double r : s.column("density_min")) EXPECT_GT(r, 970.0);
+  expect_healthy(*scene.simulation);
+}

@@ -1,0 +1,182 @@
+#!/usr/bin/python3
+"""Issue-3 validation figures and numbers from `wec run` outputs (run.h5, docs/OUTPUT.md).
+
+  plot_validation.py wave-tank RUN_DIR [--H 0.25 --T 2.8 --depth 3 --out fig.png]
+      wave height (zero up-crossings) and period at each gauge after the ramp, and the two-gauge
+      (Goda & Suzuki 1976) reflection coefficient from the first two gauges given by --pair.
+  plot_validation.py decay RUN_DIR [--out fig.png]    natural period of float.theta (zero crossings)
+  plot_validation.py zhao RUN_DIR [--out fig.png]     wedge V(t), force on 0.2 m vs the Zhao 1996 data
+Prints one line per number; writes a PNG if --out is given.
+"""
+import argparse
+import os
+
+import h5py
+import numpy as np
+
+
+def series(run):
+    with h5py.File(os.path.join(run, "run.h5"), "r") as f:
+        g = f["series"]
+        return {k: np.array(g[k]) for k in g.keys()}
+
+
+def crossings(t, x, up=True):
+    """Times of zero up-crossings (linear interpolation)."""
+    s = np.sign(x)
+    idx = np.where((s[:-1] < 0) & (s[1:] >= 0))[0] if up else np.where((s[:-1] > 0) & (s[1:] <= 0))[0]
+    return t[idx] - x[idx] * (t[idx + 1] - t[idx]) / (x[idx + 1] - x[idx])
+
+
+def wave_stats(t, eta, t0):
+    m = t >= t0
+    t, eta = t[m], eta[m] - np.mean(eta[m])
+    up = crossings(t, eta)
+    heights = [eta[(t >= a) & (t < b)].ptp() for a, b in zip(up[:-1], up[1:])]
+    periods = np.diff(up)
+    return np.array(heights), periods
+
+
+def goda_reflection(t, e1, e2, dx, k, omega):
+    """Two-gauge separation of incident and reflected amplitude at one frequency (Goda & Suzuki)."""
+    def phasor(e):
+        return 2 * np.mean(e * np.exp(1j * omega * t))
+    a1, a2 = phasor(e1), phasor(e2)
+    # eta = Re[(A_i e^{-ikx} + A_r e^{ikx}) e^{i w t}] sampled at x = 0 and x = dx
+    m = np.array([[1, 1], [np.exp(-1j * k * dx), np.exp(1j * k * dx)]])
+    ai, ar = np.linalg.solve(m, np.array([a1, a2]))
+    return abs(ai), abs(ar)
+
+
+def wave_tank(a):
+    s = series(a.run)
+    t = s["time"]
+    omega = 2 * np.pi / a.T
+    k = omega**2 / 9.81
+    for _ in range(50):  # Newton on w^2 = g k tanh(k h)
+        f = 9.81 * k * np.tanh(k * a.depth) - omega**2
+        df = 9.81 * np.tanh(k * a.depth) + 9.81 * k * a.depth / np.cosh(k * a.depth) ** 2
+        k -= f / df
+    gauges = sorted([c for c in s if c.startswith("eta_")])
+    t0 = a.t0 if a.t0 is not None else 3 * a.T + 2.0
+    for g in gauges:
+        h, p = wave_stats(t, s[g], t0)
+        if len(h) < 2:
+            print(f"{g}: fewer than 2 waves after t = {t0} s")
+            continue
+        print(f"{g}: H mean {h.mean():.4f} m ({(h.mean() / a.H - 1) * 100:+.1f}% of {a.H}), "
+              f"min {h.min():.4f} max {h.max():.4f}, T mean {p.mean():.4f} s "
+              f"({(p.mean() / a.T - 1) * 100:+.2f}%), {len(h)} waves")
+    if a.pair:
+        g1, g2, dx = a.pair[0], a.pair[1], float(a.pair[2])
+        m = t >= t0
+        n = int((t[m][-1] - t[m][0]) / a.T)
+        mm = m & (t <= t[m][0] + n * a.T)
+        ai, ar = goda_reflection(t[mm], s[g1][mm] - s[g1][mm].mean(), s[g2][mm] - s[g2][mm].mean(), dx, k, omega)
+        print(f"reflection ({g1}, {g2}, dx = {dx} m, {n} periods): K_r = {ar / ai:.3f}, incident H = {2 * ai:.4f} m")
+    if a.out:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(len(gauges), 1, figsize=(8, 1.6 * len(gauges)), sharex=True)
+        for axi, g in zip(np.atleast_1d(ax), gauges):
+            axi.plot(t, s[g], lw=0.8)
+            axi.axhline(a.H / 2, color="k", lw=0.5, ls="--")
+            axi.axhline(-a.H / 2, color="k", lw=0.5, ls="--")
+            axi.set_ylabel(g)
+        np.atleast_1d(ax)[-1].set_xlabel("t (s)")
+        fig.tight_layout()
+        fig.savefig(a.out, dpi=120)
+
+
+def decay(a):
+    s = series(a.run)
+    t, th = s["time"], s[a.channel]
+    m = t >= a.t0 if a.t0 is not None else np.ones_like(t, bool)
+    eq = np.mean(th[m][-int(len(th[m]) / 3):]) if a.equilibrium is None else a.equilibrium
+    down = crossings(t[m], -(th[m] - eq))
+    up = crossings(t[m], th[m] - eq)
+    both = np.sort(np.concatenate([up, down]))
+    if len(both) >= 3:
+        periods = 2 * np.diff(both)
+        print(f"natural period (mean of {len(periods)} half-cycles): {periods.mean():.3f} s; first {periods[:4]}")
+    print(f"theta: initial {th[0]:.4f} rad, max |theta - eq| after 1 s {np.abs(th[t > 1] - eq).max():.4f} rad")
+    if a.out:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        plt.figure(figsize=(7, 3))
+        plt.plot(t, th)
+        plt.xlabel("t (s)")
+        plt.ylabel(a.channel + " (rad)")
+        plt.tight_layout()
+        plt.savefig(a.out, dpi=120)
+
+
+def zhao(a):
+    s = series(a.run)
+    t, v, f = s["time"], -s["wedge.velocity"], s["wedge.force_fluid"]
+    pos = s["wedge.position"]
+    # t = 0 when the keel reaches z = 0: it starts at keel_z0
+    t_contact = np.interp(a.keel_z0, -pos, t)  # keel z = keel_z0 + position reaches 0
+    tm = (t - t_contact) * 1e3
+    data = np.genfromtxt(os.path.join(a.shared, "validation", "wedge_zhao1996_drop_30deg.csv"),
+                         delimiter=",", comments="#", names=True, dtype=None, encoding=None)
+    frc = data[data["kind"] == "force"]
+    vel = data[data["kind"] == "velocity"]
+    f_sec = 0.2 * f
+    for row in frc:
+        if 0 < row["t_ms"] < 14.0:
+            fs = np.interp(row["t_ms"], tm, f_sec)
+            print(f"t = {row['t_ms']:5.1f} ms: F(0.2 m) SPH {fs:7.0f} N, measured {row['F_meas_N']:6.0f} N "
+                  f"({(fs / row['F_meas_N'] - 1) * 100:+.0f}%)")
+    for row in vel:
+        if 0 < row["t_ms"] <= 25.0 and row["t_ms"] <= tm[-1]:
+            vs = np.interp(row["t_ms"], tm, v)
+            print(f"t = {row['t_ms']:5.1f} ms: V SPH {vs:.3f} m/s, measured {row['V_m_s']:.3f} ({(vs / row['V_m_s'] - 1) * 100:+.1f}%)")
+    if a.out:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(2, 1, figsize=(6, 5), sharex=True)
+        ax[0].plot(tm, f_sec, label="SPH x 0.2 m")
+        ax[0].plot(frc["t_ms"], frc["F_meas_N"], "o", label="Zhao et al. 1996 (measured)")
+        ax[0].set_ylabel("F (N)")
+        ax[0].legend()
+        ax[1].plot(tm, v)
+        ax[1].plot(vel["t_ms"], vel["V_m_s"], "o")
+        ax[1].set_ylabel("V (m/s)")
+        ax[1].set_xlabel("t after keel contact (ms)")
+        ax[1].set_xlim(-2, 26)
+        fig.tight_layout()
+        fig.savefig(a.out, dpi=120)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = p.add_subparsers(dest="what", required=True)
+    w = sub.add_parser("wave-tank")
+    w.add_argument("run")
+    w.add_argument("--H", type=float, default=0.25)
+    w.add_argument("--T", type=float, default=2.8)
+    w.add_argument("--depth", type=float, default=3.0)
+    w.add_argument("--t0", type=float, default=None, help="start of the analysis (s)")
+    w.add_argument("--pair", nargs=3, metavar=("G1", "G2", "DX"), default=None)
+    w.add_argument("--out")
+    d = sub.add_parser("decay")
+    d.add_argument("run")
+    d.add_argument("--channel", default="float.theta")
+    d.add_argument("--t0", type=float, default=None)
+    d.add_argument("--equilibrium", type=float, default=None)
+    d.add_argument("--out")
+    z = sub.add_parser("zhao")
+    z.add_argument("run")
+    z.add_argument("--keel-z0", type=float, default=0.02, help="initial keel height above the water (m)")
+    z.add_argument("--shared", default=os.path.join(os.path.dirname(__file__), "..", "..", "shared"))
+    z.add_argument("--out")
+    a = p.parse_args()
+    {"wave-tank": wave_tank, "decay": decay, "zhao": zhao}[a.what](a)
+
+
+if __name__ == "__main__":
+    main()
