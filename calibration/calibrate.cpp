@@ -56,7 +56,10 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const std::vector<Obtai
       decays.push_back(decay_record(o, plan));
       res.decay_runs.push_back(o.planned->name);
     }
-  res.decay = fit_free_decay(decays, PitchDecayModel{body.inertia, body.hydrostatic_moment});
+  FreeDecayOptions decay_options;
+  decay_options.simulator = body.decay_simulator;
+  res.decay =
+      fit_free_decay(decays, PitchDecayModel{body.inertia, body.hydrostatic_moment}, decay_options);
   for (std::size_t i = 0; i < decays.size(); ++i)
     if (res.decay.residual[i] > plan.max_decay_residual)
       problem(

@@ -23,6 +23,7 @@ struct BodyModel {
   double inertia = 0.0;                              // body inertia about the hinge, kg·m²
   std::function<double(double)> hydrostatic_moment;  // M_hs(θ): gravity + buoyancy, N·m
   std::function<double(double)> wavenumber;          // k(ω) at the water depth, rad/m
+  DecaySimulator decay_simulator;  // the ROM's model for the free-decay fit; empty: RK4
 };
 
 struct NamedForcedFit {

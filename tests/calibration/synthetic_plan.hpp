@@ -21,7 +21,10 @@ constexpr double pi = std::numbers::pi;
 struct Truth {
   double inertia = 300.0;
   double theta_eq = 0.02;
+  std::function<double(double)> hydrostatics;  // when set, M_hs of a real device
+  std::string device_text;                     // when set, the starting device file
   double hs(double th) const {
+    if (hydrostatics) return hydrostatics(th);
     const double d = th - theta_eq;
     return -5000.0 * d - 3000.0 * d * d * d;
   }
@@ -68,10 +71,13 @@ inline void write_synthetic_calibration(const std::string& dir, const Truth& tru
   std::string plan =
       "[calibration]\ndevice = \"device.toml\"\noutput = \"out/device.sph.toml\"\nruns = "
       "\"runs\"\n\n[sph]\ndp = 0.02\n\n";
-  write_file(dir + "/device.toml",
-             "[device]\nshape = \"cylinder-section-2d\"\nradius = 0.5\n\n[water]\ndepth = 3.0\n\n"
-             "[hydrodynamics]\nomega = [1.0, 2.0]\n\n[provenance]\ngeometry = \"synthetic\"\n"
-             "added_inertia = \"to be replaced\"\n");
+  write_file(
+      dir + "/device.toml",
+      !truth.device_text.empty()
+          ? truth.device_text
+          : "[device]\nshape = \"cylinder-section-2d\"\nradius = 0.5\n\n[water]\ndepth = 3.0\n\n"
+            "[hydrodynamics]\nomega = [1.0, 2.0]\n\n[provenance]\ngeometry = \"synthetic\"\n"
+            "added_inertia = \"to be replaced\"\n");
   auto add_run = [&](const std::string& kind, const std::string& name, const std::string& extra) {
     write_file(dir + "/scenes/" + name + ".toml", scene_text(name));
     plan += "[[" + kind + "]]\nname = \"" + name + "\"\nscene = \"scenes/" + name + ".toml\"\n" +

@@ -17,7 +17,8 @@ using wec::sph::io::testing::TempDir;
 namespace {
 
 BodyModel body_of(const synthetic::Truth& t) {
-  return {t.inertia, [t](double th) { return t.hs(th); }, [](double w) { return w * w / 9.81; }};
+  return {
+      t.inertia, [t](double th) { return t.hs(th); }, [](double w) { return w * w / 9.81; }, {}};
 }
 
 std::string message_of(const std::function<void()>& f) {

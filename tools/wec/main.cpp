@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
       "--version", std::string("wec ") + WECSPH_VERSION + " (commit " + WECSPH_GIT_COMMIT + ")");
   wec::cli::register_sph_commands(app);
   wec::cli::register_rom_commands(app);
+  wec::cli::register_calibration_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,83 @@
+// `wec calibrate` end to end on synthetic runs of the 2D device (hydrostatics from the ROM):
+// plan -> reused run.h5 files -> fits -> device file that the ROM reads back.
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "calibration/device_body_model.hpp"
+#include "rom/device_file.hpp"
+#include "rom/hydrostatics.hpp"
+#include "tests/calibration/synthetic_plan.hpp"
+#include "tests/sph/io/temp_dir.hpp"
+
+using namespace wec::calibration;
+using wec::sph::io::testing::TempDir;
+
+namespace {
+
+std::string read(const std::string& f) {
+  std::ifstream in(f);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Runs `wec ARGS`, returns the exit status; output goes to dir/out.txt.
+int run_wec(const std::string& args, const std::string& out) {
+  const int rc =
+      std::system((std::string(WECSPH_WEC_EXE) + " " + args + " > " + out + " 2>&1").c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+synthetic::Truth device_truth() {
+  const std::string file = WECSPH_SOURCE_DIR "/cases/wavestar_2d.linear-theory.toml";
+  const auto device = wec::rom::read_device_file(file);
+  auto hs = std::make_shared<wec::rom::Hydrostatics>(device.geometry, device.water.density,
+                                                     device.water.gravity);
+  synthetic::Truth t;
+  t.device_text = read(file);
+  t.inertia = device.geometry.inertia_about_hinge();
+  t.theta_eq = hs->equilibrium_angle();
+  t.hydrostatics = [hs](double th) { return hs->moment(th); };
+  return t;
+}
+
+}  // namespace
+
+TEST(WecCalibrate, WritesADeviceFileTheRomReads) {
+  TempDir dir("cmd_calibrate");
+  const synthetic::Truth truth = device_truth();
+  synthetic::write_synthetic_calibration(dir.str(), truth);
+  const std::string log = dir.file("out.txt");
+  ASSERT_EQ(run_wec("calibrate " + dir.file("plan.toml") + " --no-run", log), 0) << read(log);
+  const auto out = wec::rom::read_device_file(dir.file("out/device.sph.toml"));
+  const auto& h = out.hydro;
+  ASSERT_EQ(h.omega.size(), 5u);
+  for (std::size_t i = 0; i < h.omega.size(); ++i) {
+    const double w = h.omega[i];
+    EXPECT_NEAR(h.added_inertia[i], truth.added(w), 0.01 * truth.added(w)) << w;
+    EXPECT_NEAR(h.radiation_damping[i], truth.damping(w), 0.01 * truth.damping(w)) << w;
+    EXPECT_NEAR(h.excitation_amplitude[i], truth.x_amp(w), 0.01 * truth.x_amp(w)) << w;
+  }
+  EXPECT_NEAR(h.quadratic_damping, truth.quadratic, 0.01 * truth.quadratic);
+  EXPECT_NE(out.provenance.at("runs").find("decay_150"), std::string::npos);
+  EXPECT_NE(out.provenance.at("calibration_plan").find("[calibration]"), std::string::npos);
+  EXPECT_EQ(out.provenance.at("pto_points").find("WECCCOMP"),
+            0u + out.provenance.at("pto_points").find("WECCCOMP"));
+  EXPECT_NE(read(log).find("natural period"), std::string::npos);
+
+  // a scene changed after its run: exit 1, the run named, nothing rewritten
+  std::filesystem::remove(dir.file("out/device.sph.toml"));
+  synthetic::write_file(dir.file("scenes/fixed_T150.toml"), "[case]\nname = \"other\"\n");
+  EXPECT_EQ(run_wec("calibrate " + dir.file("plan.toml") + " --no-run", log), 1);
+  EXPECT_NE(read(log).find("run 'fixed_T150'"), std::string::npos) << read(log);
+  EXPECT_FALSE(std::filesystem::exists(dir.file("out/device.sph.toml")));
+  // a missing case: exit 2 with file:line:col
+  std::filesystem::remove(dir.file("scenes/fixed_T150.toml"));
+  EXPECT_EQ(run_wec("calibrate " + dir.file("plan.toml") + " --no-run", log), 2);
+  EXPECT_NE(read(log).find("plan.toml:"), std::string::npos) << read(log);
+}

@@ -1,0 +1,140 @@
+// `wec calibrate PLAN.toml`: the SPH runs a plan names (reused or run now), the fits, and the
+// calibrated device file with its provenance. Poor fits stop the command before anything is
+// written unless --accept-poor is given (then they are listed in the file's provenance).
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "calibration/calibrate.hpp"
+#include "calibration/calibration_error.hpp"
+#include "calibration/device_body_model.hpp"
+#include "rom/device_file.hpp"
+#include "sph/input/parameter_dictionary.hpp"
+#include "tools/wec/commands.hpp"
+
+namespace wec::cli {
+
+namespace {
+
+struct CalibrateOptions {
+  std::string plan;
+  std::vector<std::string> overrides;
+  bool no_run = false;
+  bool accept_poor = false;
+  int threads = 0;
+};
+
+std::string own_executable() {
+  std::error_code ec;
+  const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string("wec") : p.string();
+}
+
+// `wec run SCENE --out DIR [--threads N] --quiet` as a child process; throws on failure.
+calibration::RunLauncher sph_launcher(int threads) {
+  return [exe = own_executable(), threads](const std::string& scene, const std::string& out) {
+    std::vector<std::string> args{exe, "run", scene, "--out", out, "--quiet"};
+    if (threads > 0) {
+      args.push_back("--threads");
+      args.push_back(std::to_string(threads));
+    }
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    std::fflush(nullptr);
+    const pid_t pid = fork();
+    if (pid < 0) throw calibration::CalibrationError("wec calibrate: cannot start an SPH run");
+    if (pid == 0) {
+      execv(argv[0], argv.data());
+      _exit(127);
+    }
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+      throw calibration::CalibrationError(
+          fmt::format("SPH run 'wec run {} --out {}' failed (status {})", scene, out,
+                      WIFEXITED(status) ? WEXITSTATUS(status) : -1));
+  };
+}
+
+std::string read_text(const std::string& file) {
+  std::ifstream in(file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+int calibrate(const CalibrateOptions& o) {
+  // the same text `wec run` stores in run.h5, so same_commit compares like with like
+  const std::string version = std::string(WECSPH_VERSION) + " (" + WECSPH_GIT_COMMIT + ")";
+  const calibration::CalibrationPlan plan = calibration::read_calibration_plan(o.plan, o.overrides);
+  const rom::Device device = rom::read_device_file(plan.device);
+  std::cout << fmt::format("wec calibrate {}: {} runs at dp = {} m in {}\n", o.plan,
+                           plan.runs.size(), plan.dp, plan.runs_directory);
+  const auto runs = calibration::obtain_runs(
+      plan,
+      o.no_run ? calibration::RunLauncher{} : sph_launcher(o.threads ? o.threads : plan.threads),
+      version, std::cout);
+  const auto result =
+      calibration::calibrate(plan, runs, calibration::body_model_of(device), version);
+  std::cout << calibration::calibration_summary(result);
+  if (!result.problems.empty() && !o.accept_poor) {
+    std::cerr << fmt::format(
+        "wec calibrate: {} poor fit(s), listed above as POOR FIT; nothing written (rerun with "
+        "--accept-poor to write {} with the problems in its provenance)\n",
+        result.problems.size(), plan.output);
+    return 1;
+  }
+  std::vector<std::string> header{
+      fmt::format("Calibrated from SPH by `wec calibrate {}` (wec {}).", o.plan, version),
+      "Regenerate with that command; [provenance] lists every run, its resolution and each "
+      "fit's residual.",
+      "The [device], [water], [pto] and [model] tables are copied from " + plan.device + "."};
+  if (!result.problems.empty()) header.push_back("POOR FITS ACCEPTED: see provenance.problems");
+  auto prov = result.provenance;
+  prov["calibration_plan"] = read_text(plan.file);
+  const std::string text =
+      calibration::device_file_text(read_text(plan.device), result.table, prov, header);
+  calibration::write_text_file(plan.output, text);
+  rom::read_device_file(plan.output);  // what was written must read back as a device file
+  std::cout << fmt::format("wrote {}\n", plan.output);
+  return result.problems.empty() ? 0 : 1;
+}
+
+}  // namespace
+
+void register_calibration_commands(CLI::App& app) {
+  auto opts = std::make_shared<CalibrateOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "calibrate", "Identify the ROM from SPH runs named in a plan and write a device file");
+  cmd->add_option("plan", opts->plan, "calibration plan (TOML, see docs/CALIBRATION.md)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--set", opts->overrides, "override a plan key: KEY=VALUE (repeatable)");
+  cmd->add_flag("--no-run", opts->no_run, "use only existing runs; a missing run is an error");
+  cmd->add_flag("--accept-poor", opts->accept_poor,
+                "write the device file even when fits are poor (listed in its provenance)");
+  cmd->add_option("--threads", opts->threads, "threads for the SPH runs (default: the plan's)");
+  cmd->callback([opts] {
+    int rc = 0;
+    try {
+      rc = calibrate(*opts);
+    } catch (const input::InputError& e) {
+      std::cerr << e.what() << "\n";
+      throw CLI::RuntimeError(2);
+    } catch (const std::exception& e) {
+      std::cerr << "wec calibrate: " << e.what() << "\n";
+      throw CLI::RuntimeError(1);
+    }
+    if (rc != 0) throw CLI::RuntimeError(rc);
+  });
+}
+
+}  // namespace wec::cli
