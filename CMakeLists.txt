@@ -32,7 +32,7 @@ endif()
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
                 OUTPUT_VARIABLE WECSPH_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT WECSPH_GIT_COMMIT)
-  set(WECSPH_GIT_COMMIT "unknown")
+  set(WECSPH_GIT_COMMIT "unknown")  # for the configure message only; sph/ regenerates it per build
 endif()
 
 # Warning flags for our own targets only (dependencies' headers are SYSTEM includes).

@@ -2,12 +2,20 @@
 # Also holds what the ROM shares with it (device geometry, wave theory, input dictionary),
 # because data flows sph -> calibration -> rom and never back.
 file(GLOB_RECURSE WECSPH_SPH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(wecsph_sph STATIC ${WECSPH_SPH_SOURCES})
+# version.cpp is regenerated at every build (not only at configure), so `wec --version` and the
+# provenance in run.h5 name the commit that was actually built.
+set(WECSPH_VERSION_CPP ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
+add_custom_target(wecsph_version_cpp
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+          -DTEMPLATE=${CMAKE_CURRENT_SOURCE_DIR}/cmake/version.cpp.in -DOUTPUT=${WECSPH_VERSION_CPP}
+          -DPROJECT_VERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/write_version.cmake
+  BYPRODUCTS ${WECSPH_VERSION_CPP}
+  COMMENT "wecsph version and git commit")
+add_library(wecsph_sph STATIC ${WECSPH_SPH_SOURCES} ${WECSPH_VERSION_CPP})
+add_dependencies(wecsph_sph wecsph_version_cpp)
 add_library(wecsph::sph ALIAS wecsph_sph)
 target_include_directories(wecsph_sph PUBLIC ${CMAKE_SOURCE_DIR})
 target_include_directories(wecsph_sph SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(wecsph_sph PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus
                                         fmt::fmt spdlog::spdlog ${HDF5_C_LIBRARIES}
                                  PRIVATE wecsph_warnings)
-target_compile_definitions(wecsph_sph PUBLIC WECSPH_VERSION="${PROJECT_VERSION}"
-                                             WECSPH_GIT_COMMIT="${WECSPH_GIT_COMMIT}")

@@ -17,6 +17,7 @@
 #include "calibration/device_body_model.hpp"
 #include "rom/device_file.hpp"
 #include "sph/input/parameter_dictionary.hpp"
+#include "sph/version.hpp"
 #include "tools/wec/commands.hpp"
 
 namespace wec::cli {
@@ -73,7 +74,7 @@ std::string read_text(const std::string& file) {
 
 int calibrate(const CalibrateOptions& o) {
   // the same text `wec run` stores in run.h5, so same_commit compares like with like
-  const std::string version = std::string(WECSPH_VERSION) + " (" + WECSPH_GIT_COMMIT + ")";
+  const std::string version = wec::version_string();
   const calibration::CalibrationPlan plan = calibration::read_calibration_plan(o.plan, o.overrides);
   const rom::Device device = rom::read_device_file(plan.device);
   std::cout << fmt::format("wec calibrate {}: {} runs at dp = {} m in {}\n", o.plan,

@@ -18,6 +18,7 @@
 #include "sph/io/run_writer.hpp"
 #include "sph/io/stop_request.hpp"
 #include "sph/scene/scene.hpp"
+#include "sph/version.hpp"
 #include "tools/wec/commands.hpp"
 
 namespace wec::cli {
@@ -86,11 +87,8 @@ int run_scene(const RunOptions& opt) {
   std::optional<io::RunWriter> writer;
   const double t_start_run = [&] {
     if (opt.resume.empty()) {
-      io::RunInfo info{
-          scene.text,       std::string(WECSPH_VERSION) + " (" + WECSPH_GIT_COMMIT + ")",
-          settings.dim,     settings.dp,
-          settings.h,       settings.eos.c0,
-          settings.eos.rho0};
+      io::RunInfo info{scene.text, wec::version_string(), settings.dim,     settings.dp,
+                       settings.h, settings.eos.c0,       settings.eos.rho0};
       std::vector<io::Channel> channels;
       for (const auto& c : probe_channels) channels.push_back({c.name, c.units});
       writer.emplace(io::RunWriter::create(dir, info, channels));

@@ -3,13 +3,14 @@
 
 #include <CLI/CLI.hpp>
 
+#include "sph/version.hpp"
 #include "tools/wec/commands.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"wecsph: SPH-calibrated power and PTO damping of a pitching point absorber"};
   app.require_subcommand(0, 1);
-  app.set_version_flag(
-      "--version", std::string("wec ") + WECSPH_VERSION + " (commit " + WECSPH_GIT_COMMIT + ")");
+  app.set_version_flag("--version",
+                       "wec " + wec::version() + " (commit " + wec::git_commit() + ")");
   wec::cli::register_sph_commands(app);
   wec::cli::register_rom_commands(app);
   wec::cli::register_calibration_commands(app);
