@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "sph/core/particles.hpp"
+#include "sph/core/tait_eos.hpp"
 #include "sph/core/wendland_c2.hpp"
 
 namespace wec::sph {
@@ -74,13 +75,14 @@ struct Molteni2009 {
 struct Fourtakas2019 {
   static constexpr bool enabled = true;
   static constexpr bool drop_near_walls = false;  // the "full" variant skips wall neighbours only
-  double coeff, mass, rho0, inv_gamma;
+  double coeff, mass, rho0;
+  TaitRootMinusOne tait_root_minus_one;
   double k[3];  // -rho0 g / B: hydrostatic (p_j - p_i)/B = k . r_ij
   Fourtakas2019(const PairInput& in, const PairModel& m)
       : coeff(2.0 * m.delta * in.h * in.c0),
         mass(in.mass),
         rho0(in.rho0),
-        inv_gamma(1.0 / in.eos_gamma) {
+        tait_root_minus_one(in.eos_gamma) {
     for (int d = 0; d < 3; ++d) k[d] = -in.rho0 * in.gravity[d] / in.eos_b;
   }
   template <int Dim>
@@ -88,7 +90,7 @@ struct Fourtakas2019 {
     double kr = 0.0;
     for (int d = 0; d < Dim; ++d) kr += k[d] * p.r[d];
     // hydrostatic rho_j - rho_i from the inverse Tait EOS
-    const double rho_h = rho0 * (std::pow(std::max(1.0 + kr, 0.0), inv_gamma) - 1.0);
+    const double rho_h = rho0 * tait_root_minus_one(kr);
     return coeff * ((p.rho_j - p.rho_i) - rho_h) * (-p.r2 * p.fac) * p.inv_r2_eta2 * mass / p.rho_j;
   }
 };
