@@ -80,10 +80,31 @@ void Dictionary::set(const std::string& assignment) {
     }
     walked += (walked.empty() ? "" : ".") + part;
     toml::node* next = table->get(part);
+    start = dot + 1;
+    if (next && next->is_array_of_tables()) {
+      // [[bodies]] name = "float" ...: the next key part picks the element by its `name`
+      const auto dot2 = key.find('.', start);
+      if (dot2 == std::string::npos)
+        throw InputError(fmt::format("{}: '{}' is an array of tables: name an element and a key",
+                                     origin, walked));
+      const std::string element = key.substr(start, dot2 - start);
+      toml::table* found = nullptr;
+      for (auto& e : *next->as_array()) {
+        auto* t = e.as_table();
+        const auto* n = t ? t->get("name") : nullptr;
+        if (n && n->is_string() && n->as_string()->get() == element) found = t;
+      }
+      if (!found)
+        throw InputError(fmt::format("{}: no element of [[{}]] has name = \"{}\" in {}", origin,
+                                     walked, element, name_));
+      walked += "." + element;
+      table = found;
+      start = dot2 + 1;
+      continue;
+    }
     if (!next || !next->is_table())
       throw InputError(fmt::format("{}: there is no table '{}' in {}", origin, walked, name_));
     table = next->as_table();
-    start = dot + 1;
   }
   overrides_.push_back(assignment);
 }

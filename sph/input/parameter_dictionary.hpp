@@ -88,7 +88,8 @@ class Dictionary : public std::enable_shared_from_this<Dictionary> {
   static std::shared_ptr<Dictionary> from_string(const std::string& text, const std::string& name);
 
   // `--set a.b.c=VALUE`: VALUE is parsed as a TOML value (a bare word becomes a string).
-  // The key must name an existing value or a new key inside an existing table.
+  // The key must name an existing value or a new key inside an existing table. An element of an
+  // array of tables is named by its `name` key: `--set bodies.float.pto.C=2e4`.
   void set(const std::string& assignment);
 
   Section root();

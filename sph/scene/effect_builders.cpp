@@ -27,6 +27,8 @@ Effects build_effects(const std::optional<input::Section>& effects, const SceneC
   // Per-step particle effects (damping zones, ...) are added here, each from its own sub-table.
   if (auto z = effects->section_if("damping_zone"))
     out.particle_effects.push_back(build_damping_zone(*z, ctx));
+  if (auto z = effects->section_if("damping_zone_upwave"))
+    out.particle_effects.push_back(build_upwave_damping_zone(*z, ctx));
   return out;
 }
 

@@ -3,6 +3,7 @@
 // effect, applied to the fluid velocities after each corrector.
 //   start = x where damping begins (m), end = x of full damping (m, default: the tank's end),
 //   max_rate = β (1/s, default 10).
+// [effects.damping_zone_upwave]: the same at the up-wave end, damping towards −x.
 #include <memory>
 
 #include "sph/core/particle_effect.hpp"
@@ -18,6 +19,7 @@ class DampingZoneEffect final : public ParticleEffect {
   explicit DampingZoneEffect(DampingZone zone) : zone_(std::move(zone)) {}
   std::string name() const override { return "damping_zone"; }
   void after_update(Stage stage, double t_n, double dt, Particles& particles) override;
+  const DampingZone& zone() const { return zone_; }
 
  private:
   DampingZone zone_;
@@ -25,5 +27,10 @@ class DampingZoneEffect final : public ParticleEffect {
 
 std::unique_ptr<ParticleEffect> build_damping_zone(const input::Section& s,
                                                    const SceneContext& ctx);
+// [effects.damping_zone_upwave] start (default: the tank's up-wave end), end: the mirror zone at
+// the up-wave end, full rate at `start`, none at `end` (for runs without a wave maker that radiate
+// both ways: free decay, forced oscillation).
+std::unique_ptr<ParticleEffect> build_upwave_damping_zone(const input::Section& s,
+                                                          const SceneContext& ctx);
 
 }  // namespace wec::sph

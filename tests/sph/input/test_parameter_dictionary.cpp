@@ -56,6 +56,21 @@ TEST(ParameterDictionary, SetOverridesAndRecordsProvenance) {
   EXPECT_THROW(d->set("nothere.C=1"), InputError);
 }
 
+TEST(ParameterDictionary, SetAddressesArrayOfTablesElementsByName) {
+  auto d = Dictionary::from_string(
+      "[[bodies]]\nname = \"paddle\"\n[[bodies]]\nname = \"float\"\n[bodies.pto]\nC = 1.0\n",
+      "t.toml");
+  d->set("bodies.float.pto.C=2e4");
+  d->set("bodies.paddle.mass=3.5");
+  const auto bodies = d->root().sections("bodies");
+  ASSERT_EQ(bodies.size(), 2u);
+  EXPECT_EQ(bodies[1].section("pto").number("C"), 2e4);
+  EXPECT_EQ(bodies[0].number("mass"), 3.5);
+  EXPECT_NE(error_of([&] { d->set("bodies.wedge.mass=1"); }).find("no element of [[bodies]]"),
+            std::string::npos);
+  EXPECT_THROW(d->set("bodies.float=1"), InputError);
+}
+
 TEST(ParameterDictionary, ChoiceAndArrayOfTables) {
   auto d = Dictionary::from_string("[[g]]\nx = 1\n[[g]]\nx = 2\n[e]\nm = \"b\"\n", "t.toml");
   auto r = d->root();

@@ -5,6 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include "sph/input/parameter_dictionary.hpp"
+#include "sph/scene/scene_context.hpp"
+#include "sph/waves/damping_zone_effect.hpp"
+
 using Eigen::Vector3d;
 using wec::sph::DampingZone;
 
@@ -36,4 +40,23 @@ TEST(DampingZone, DampsOnlyFluidAndDecaysExponentially) {
   EXPECT_EQ(vel[4], 1.0);  // the wall particle is not touched
   std::vector<double> bad(5);
   EXPECT_THROW(z.apply(2, pos, bad, kind, dt), std::invalid_argument);
+}
+
+TEST(DampingZone, UpwaveZoneFromTheSceneDampsTowardsMinusX) {
+  wec::sph::SceneContext ctx;
+  ctx.dim = 3;
+  ctx.tank.lower = {1.5, -2.0, -3.0};
+  ctx.tank.upper = {9.0, 2.0, 0.6};
+  auto d = wec::input::Dictionary::from_string("[z]\nend = 3.0\nmax_rate = 8.0\n", "t.toml");
+  const auto effect = wec::sph::build_upwave_damping_zone(d->root().section("z"), ctx);
+  const auto& z = dynamic_cast<const wec::sph::DampingZoneEffect&>(*effect).zone();
+  const double dt = 1e-3;
+  EXPECT_EQ(z.factor(Vector3d(3.5, 0, -1), dt), 1.0);  // down-wave of the zone: untouched
+  EXPECT_EQ(z.factor(Vector3d(3.0, 0, -1), dt), 1.0);
+  EXPECT_NEAR(z.ramp(Vector3d(2.25, 0, 0)), 0.5, 1e-12);  // start defaults to the tank wall
+  EXPECT_NEAR(z.factor(Vector3d(2.25, 0, 0), dt), std::exp(-8.0 * 0.25 * dt), 1e-15);
+  EXPECT_NEAR(z.factor(Vector3d(1.5, 0, 0), dt), std::exp(-8.0 * dt), 1e-15);
+  auto bad = wec::input::Dictionary::from_string("[z]\nstart = 3.0\nend = 2.0\n", "b.toml");
+  EXPECT_THROW(wec::sph::build_upwave_damping_zone(bad->root().section("z"), ctx),
+               wec::input::InputError);
 }
