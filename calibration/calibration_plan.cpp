@@ -47,6 +47,34 @@ std::string resolve(const fs::path& base, const std::string& p) {
   return (path.is_absolute() ? path : base / path).lexically_normal().string();
 }
 
+// The parts of `text` between `sep` characters, trimmed of spaces (empty parts kept).
+std::vector<std::string> split_trimmed(const std::string& text, char sep) {
+  std::vector<std::string> out;
+  std::size_t from = 0;
+  while (from <= text.size()) {
+    const std::size_t at = std::min(text.find(sep, from), text.size());
+    std::string part = text.substr(from, at - from);
+    part.erase(0, part.find_first_not_of(' '));
+    part.erase(part.find_last_not_of(' ') + 1);
+    out.push_back(part);
+    from = at + 1;
+  }
+  return out;
+}
+
+// Scene edits: one string, "KEY=VALUE; KEY=VALUE" (scene_edit.hpp); empty when absent.
+std::vector<std::string> string_list(const Section& s, const std::string& key) {
+  std::vector<std::string> out;
+  if (!s.has(key)) return out;
+  for (auto& e : split_trimmed(s.string(key), ';')) {
+    if (e.empty()) continue;
+    if (e.find('=') == std::string::npos)
+      s.fail(key, fmt::format("scene edit '{}' is not KEY=VALUE", e));
+    out.push_back(e);
+  }
+  return out;
+}
+
 // Fields every run has: name (a plain folder name) and an existing scene file.
 PlannedRun read_common(const Section& s, RunKind kind, const fs::path& base) {
   PlannedRun r;
@@ -58,6 +86,7 @@ PlannedRun read_common(const Section& s, RunKind kind, const fs::path& base) {
   r.scene = resolve(base, s.string("scene"));
   if (!fs::is_regular_file(r.scene))
     s.fail("scene", fmt::format("scene file '{}' does not exist", r.scene));
+  r.scene_edits = string_list(s, "set");
   return r;
 }
 
@@ -99,6 +128,7 @@ CalibrationPlan read_calibration_plan(const std::string& file,
   plan.dp = sph.number("dp", Range::positive());
   plan.threads = static_cast<int>(sph.integer("threads", 0, Range::closed(0, 1024)));
   plan.same_commit = sph.boolean("same_commit", false);
+  plan.scene_edits = string_list(sph, "set");
 
   // [channels]: run.h5 series names
   if (auto ch = root.section_if("channels")) {
@@ -107,15 +137,9 @@ CalibrationPlan read_calibration_plan(const std::string& file,
       // "a + b": the channels are summed (e.g. fluid + gravity moment)
       plan.moment_channels.clear();
       const std::string text = ch->string("moment");
-      std::size_t from = 0;
-      while (from <= text.size()) {
-        const std::size_t plus = std::min(text.find('+', from), text.size());
-        std::string name = text.substr(from, plus - from);
-        name.erase(0, name.find_first_not_of(' '));
-        name.erase(name.find_last_not_of(' ') + 1);
+      for (auto& name : split_trimmed(text, '+')) {
         if (name.empty()) ch->fail("moment", fmt::format("empty channel name in '{}'", text));
         plan.moment_channels.push_back(name);
-        from = plus + 1;
       }
     }
     plan.elevation_channel = ch->string("elevation", plan.elevation_channel);

@@ -10,6 +10,7 @@
 #include <toml++/toml.h>
 
 #include "calibration/calibration_error.hpp"
+#include "calibration/scene_edit.hpp"
 
 namespace wec::calibration {
 
@@ -26,15 +27,15 @@ std::string read_text(const std::string& file) {
 }
 
 // The reasons a stored run cannot stand for the planned one; empty when it can.
-std::string mismatch(const RunRecord& rec, const PlannedRun& run, const std::string& scene_text,
-                     const CalibrationPlan& plan, const std::string& code_version) {
+std::string mismatch(const RunRecord& rec, const std::string& scene_file,
+                     const std::string& scene_text, double dp, bool same_commit,
+                     const std::string& code_version) {
   if (!same_scene(rec.scene, scene_text))
-    return fmt::format("it was made from a different scene than '{}'", run.scene);
-  if (!same_version(rec.version, code_version, plan.same_commit))
+    return fmt::format("it was made from a different scene than '{}'", scene_file);
+  if (!same_version(rec.version, code_version, same_commit))
     return fmt::format("it was made by wec '{}', this is '{}'", rec.version, code_version);
-  if (std::abs(rec.dp - plan.dp) > 1e-9 * plan.dp)
-    return fmt::format("its particle spacing is dp = {} m, the plan asks for {} m", rec.dp,
-                       plan.dp);
+  if (dp > 0 && std::abs(rec.dp - dp) > 1e-9 * dp)
+    return fmt::format("its particle spacing is dp = {} m, the plan asks for {} m", rec.dp, dp);
   return {};
 }
 
@@ -56,6 +57,52 @@ bool same_version(const std::string& stored, const std::string& current, bool sa
   return stored.substr(0, stored.find(' ')) == current.substr(0, current.find(' '));
 }
 
+RunRecord obtain_run(const std::string& label, const std::string& scene_file,
+                     const std::string& directory, double dp, bool same_commit,
+                     const RunLauncher& launcher, const std::string& code_version,
+                     std::ostream& log, bool* reused) {
+  const std::string h5 = (fs::path(directory) / "run.h5").string();
+  const std::string scene_text = read_text(scene_file);
+  if (fs::exists(h5)) {
+    RunRecord rec = read_run_record(h5);
+    const std::string why = mismatch(rec, scene_file, scene_text, dp, same_commit, code_version);
+    if (!why.empty())
+      throw CalibrationError(fmt::format(
+          "run {}: {} cannot be reused: {}; remove that folder to rerun it, or point the runs "
+          "folder elsewhere",
+          label, h5, why));
+    if (reused) *reused = true;
+    log << fmt::format("  {:<24} reused  {}\n", label, h5);
+    return rec;
+  }
+  if (!launcher)
+    throw CalibrationError(
+        fmt::format("run {}: {} does not exist and running SPH was not allowed", label, h5));
+  log << fmt::format("  {:<24} running wec run {} --out {}\n", label, scene_file, directory)
+      << std::flush;
+  launcher(scene_file, directory);
+  if (!fs::exists(h5))
+    throw CalibrationError(
+        fmt::format("run {}: the SPH run finished without writing {}", label, h5));
+  RunRecord rec = read_run_record(h5);
+  const std::string why = mismatch(rec, scene_file, scene_text, dp, same_commit, code_version);
+  if (!why.empty())
+    throw CalibrationError(
+        fmt::format("run {}: the run just made does not match the plan: {}", label, why));
+  if (reused) *reused = false;
+  return rec;
+}
+
+std::string run_scene_file(const CalibrationPlan& plan, const PlannedRun& run) {
+  std::vector<std::string> edits = plan.scene_edits;
+  edits.insert(edits.end(), run.scene_edits.begin(), run.scene_edits.end());
+  if (edits.empty()) return run.scene;
+  const std::string file =
+      (fs::path(plan.runs_directory) / "scenes" / (run.name + ".toml")).string();
+  write_if_changed(file, edited_scene_text(run.scene, edits));
+  return file;
+}
+
 std::vector<ObtainedRun> obtain_runs(const CalibrationPlan& plan, const RunLauncher& launcher,
                                      const std::string& code_version, std::ostream& log) {
   std::vector<ObtainedRun> out;
@@ -63,35 +110,9 @@ std::vector<ObtainedRun> obtain_runs(const CalibrationPlan& plan, const RunLaunc
     ObtainedRun o;
     o.planned = &run;
     o.directory = (fs::path(plan.runs_directory) / run.name).string();
-    const std::string h5 = (fs::path(o.directory) / "run.h5").string();
-    const std::string scene_text = read_text(run.scene);
-    if (fs::exists(h5)) {
-      o.record = read_run_record(h5);
-      const std::string why = mismatch(o.record, run, scene_text, plan, code_version);
-      if (!why.empty())
-        throw CalibrationError(fmt::format(
-            "run '{}' ({}): {} cannot be reused: {}; remove that folder to rerun it, or point "
-            "calibration.runs elsewhere",
-            run.name, run.where, h5, why));
-      o.reused = true;
-      log << fmt::format("  {:<24} reused  {}\n", run.name, h5);
-    } else {
-      if (!launcher)
-        throw CalibrationError(
-            fmt::format("run '{}' ({}): {} does not exist and running SPH was not allowed",
-                        run.name, run.where, h5));
-      log << fmt::format("  {:<24} running wec run {} --out {}\n", run.name, run.scene, o.directory)
-          << std::flush;
-      launcher(run.scene, o.directory);
-      if (!fs::exists(h5))
-        throw CalibrationError(
-            fmt::format("run '{}': the SPH run finished without writing {}", run.name, h5));
-      o.record = read_run_record(h5);
-      const std::string why = mismatch(o.record, run, scene_text, plan, code_version);
-      if (!why.empty())
-        throw CalibrationError(
-            fmt::format("run '{}': the run just made does not match the plan: {}", run.name, why));
-    }
+    o.record =
+        obtain_run(fmt::format("'{}' ({})", run.name, run.where), run_scene_file(plan, run),
+                   o.directory, plan.dp, plan.same_commit, launcher, code_version, log, &o.reused);
     out.push_back(std::move(o));
   }
   return out;

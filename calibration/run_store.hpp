@@ -31,6 +31,18 @@ bool same_scene(const std::string& stored, const std::string& file_text);
 // first space are equal ("0.1.0 (commit abc)" vs "0.1.0 (commit def)").
 bool same_version(const std::string& stored, const std::string& current, bool same_commit);
 
+// One run: DIR/run.h5 reused when it was made from `scene_text` by a matching version (and, when
+// dp > 0, at that particle spacing), else made by `launcher` from `scene_file`. `label` names the
+// run in messages. Throws CalibrationError on a mismatch (the reason and what to do) or failure.
+RunRecord obtain_run(const std::string& label, const std::string& scene_file,
+                     const std::string& directory, double dp, bool same_commit,
+                     const RunLauncher& launcher, const std::string& code_version,
+                     std::ostream& log, bool* reused = nullptr);
+
+// The scene file a planned run is made from: its `scene`, or, when the plan or the run has scene
+// edits (`set`), the derived file <runs>/scenes/<name>.toml (written when it changed).
+std::string run_scene_file(const CalibrationPlan& plan, const PlannedRun& run);
+
 // Every run of the plan, in plan order. `launcher` may be empty: then a missing run is an error.
 // Throws CalibrationError naming the run and what to do.
 std::vector<ObtainedRun> obtain_runs(const CalibrationPlan& plan, const RunLauncher& launcher,

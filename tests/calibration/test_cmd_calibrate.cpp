@@ -11,27 +11,16 @@
 #include "calibration/device_body_model.hpp"
 #include "rom/device_file.hpp"
 #include "rom/hydrostatics.hpp"
+#include "tests/calibration/cli_helpers.hpp"
 #include "tests/calibration/synthetic_plan.hpp"
 #include "tests/sph/io/temp_dir.hpp"
 
 using namespace wec::calibration;
+using wec::calibration::clitest::read;
+using wec::calibration::clitest::run_wec;
 using wec::sph::io::testing::TempDir;
 
 namespace {
-
-std::string read(const std::string& f) {
-  std::ifstream in(f);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// Runs `wec ARGS`, returns the exit status; output goes to dir/out.txt.
-int run_wec(const std::string& args, const std::string& out) {
-  const int rc =
-      std::system((std::string(WECSPH_WEC_EXE) + " " + args + " > " + out + " 2>&1").c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
 
 synthetic::Truth device_truth() {
   const std::string file = WECSPH_SOURCE_DIR "/cases/wavestar_2d.linear-theory.toml";

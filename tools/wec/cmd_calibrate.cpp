@@ -1,9 +1,6 @@
 // `wec calibrate PLAN.toml`: the SPH runs a plan names (reused or run now), the fits, and the
 // calibrated device file with its provenance. Poor fits stop the command before anything is
 // written unless --accept-poor is given (then they are listed in the file's provenance).
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -19,6 +16,7 @@
 #include "sph/input/parameter_dictionary.hpp"
 #include "sph/version.hpp"
 #include "tools/wec/commands.hpp"
+#include "tools/wec/sph_launcher.hpp"
 
 namespace wec::cli {
 
@@ -31,39 +29,6 @@ struct CalibrateOptions {
   bool accept_poor = false;
   int threads = 0;
 };
-
-std::string own_executable() {
-  std::error_code ec;
-  const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
-  return ec ? std::string("wec") : p.string();
-}
-
-// `wec run SCENE --out DIR [--threads N] --quiet` as a child process; throws on failure.
-calibration::RunLauncher sph_launcher(int threads) {
-  return [exe = own_executable(), threads](const std::string& scene, const std::string& out) {
-    std::vector<std::string> args{exe, "run", scene, "--out", out, "--quiet"};
-    if (threads > 0) {
-      args.push_back("--threads");
-      args.push_back(std::to_string(threads));
-    }
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    std::fflush(nullptr);
-    const pid_t pid = fork();
-    if (pid < 0) throw calibration::CalibrationError("wec calibrate: cannot start an SPH run");
-    if (pid == 0) {
-      execv(argv[0], argv.data());
-      _exit(127);
-    }
-    int status = 0;
-    waitpid(pid, &status, 0);
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-      throw calibration::CalibrationError(
-          fmt::format("SPH run 'wec run {} --out {}' failed (status {})", scene, out,
-                      WIFEXITED(status) ? WEXITSTATUS(status) : -1));
-  };
-}
 
 std::string read_text(const std::string& file) {
   std::ifstream in(file);

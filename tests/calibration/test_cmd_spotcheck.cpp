@@ -1,0 +1,102 @@
+// `wec spotcheck` end to end on a tiny configuration of cases/wavestar_pto_2d.toml (dp = 0.2 m,
+// 2 s of SPH, two dampings: about 20 s single-threaded): the ROM optimum, SPH runs at C_opt × the
+// factors with the scene edits applied, JSON and report; the runs are reused by a second call,
+// and bad input is a clear error. The physics of the comparison is checked at a real resolution
+// in docs/ACCURACY.md, not here (2 s is before the wave reaches the float: the report says so).
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <toml++/toml.h>
+
+#include "tests/calibration/cli_helpers.hpp"
+#include "tests/sph/io/temp_dir.hpp"
+
+using wec::calibration::clitest::read;
+using wec::calibration::clitest::run_wec;
+using wec::sph::io::testing::TempDir;
+
+namespace {
+
+// The number after "key": in a flat JSON text (the first occurrence after `from`).
+double json_number(const std::string& json, const std::string& key, std::size_t from = 0) {
+  const auto at = json.find("\"" + key + "\": ", from);
+  if (at == std::string::npos) return std::nan("");
+  return std::strtod(json.c_str() + at + key.size() + 4, nullptr);
+}
+
+}  // namespace
+
+TEST(WecSpotcheck, RunsSphAtTheRomOptimumAndItsMultiples) {
+  TempDir dir("cmd_spotcheck");
+  const std::string src = WECSPH_SOURCE_DIR;
+  const std::string args = "spotcheck " + src + "/cases/wavestar_2d.linear-theory.toml --scene " +
+                           src + "/cases/wavestar_pto_2d.toml --H 0.1 --T 1.5 " +
+                           "--set domain.dp=0.2 --end-time 2 --periods 1 --threads 1 --no-plot " +
+                           "--out " + dir.file("sc");
+  const std::string log = dir.file("log.txt");
+  ASSERT_EQ(run_wec(args + " --factors 0.5,1", log), 0) << read(log);
+  const std::string out = read(log);
+  const std::string json = read(dir.file("sc/spotcheck.json"));
+  ASSERT_FALSE(json.empty()) << out;
+  const double C_opt = json_number(json, "C_opt");
+  ASSERT_GT(C_opt, 1e3);
+  // the same C_opt as `wec optimise` on the same device and wave
+  ASSERT_EQ(run_wec("optimise " + src + "/cases/wavestar_2d.linear-theory.toml --H 0.1 --T 1.5 -q",
+                    dir.file("opt.txt")),
+            0);
+  std::smatch m;
+  const std::string opt = read(dir.file("opt.txt"));
+  ASSERT_TRUE(std::regex_search(opt, m, std::regex("C_opt ([0-9.e+]+)"))) << opt;
+  EXPECT_NEAR(C_opt, std::stod(m[1]), 1e-4 * C_opt);
+
+  // two SPH runs, each at C_opt × its factor, made from the edited scene
+  const auto p0 = json.find("\"factor\": 0.5"), p1 = json.find("\"factor\": 1,");
+  ASSERT_NE(p0, std::string::npos) << json;
+  ASSERT_NE(p1, std::string::npos) << json;
+  EXPECT_NEAR(json_number(json, "C", p0), 0.5 * C_opt, 1e-5 * C_opt);
+  EXPECT_NEAR(json_number(json, "C", p1), C_opt, 1e-5 * C_opt);
+  EXPECT_NEAR(json_number(json, "P_rom", p1), json_number(json, "P_opt"),
+              1e-6 * json_number(json, "P_opt"));
+  for (auto p : {p0, p1}) {
+    EXPECT_TRUE(std::isfinite(json_number(json, "P_sph", p))) << json;
+    EXPECT_NEAR(json_number(json, "dp", p), 0.2, 1e-12);
+  }
+  const std::string scene_half = dir.file("sc/runs/scenes/C" + [&] {
+    std::ostringstream s;
+    s.precision(4);
+    s << 0.5 * C_opt;
+    return s.str();
+  }() + ".toml");
+  const toml::table t = toml::parse_file(scene_half);
+  EXPECT_NEAR(t["bodies"][1]["pto"]["C"].value_or(0.0), 0.5 * C_opt, 1e-5 * C_opt);
+  EXPECT_DOUBLE_EQ(t["bodies"][0]["prescribed"]["T"].value_or(0.0), 1.5);
+  EXPECT_DOUBLE_EQ(t["bodies"][0]["prescribed"]["H"].value_or(0.0), 0.1);
+  EXPECT_DOUBLE_EQ(t["domain"]["dp"].value_or(0.0), 0.2);
+  EXPECT_NE(out.find("SPH ranks C_opt best:"), std::string::npos) << out;
+  // 2 s is far too short for a steady wave at the float: said, not hidden
+  EXPECT_NE(out.find("WARNING: the averaging window starts"), std::string::npos) << out;
+  EXPECT_NE(json.find("\"window_before_steady\": true"), std::string::npos);
+
+  // again, SPH not allowed: both runs reused, the same powers
+  ASSERT_EQ(run_wec(args + " --factors 0.5,1 --no-run", log), 0) << read(log);
+  const std::string json2 = read(dir.file("sc/spotcheck.json"));
+  EXPECT_EQ(json_number(json2, "P_sph", json2.find("\"factor\": 1,")),
+            json_number(json, "P_sph", p1));
+  EXPECT_NE(json2.find("\"reused\": true"), std::string::npos);
+  EXPECT_EQ(json2.find("\"reused\": false"), std::string::npos);
+  // a factor never run, SPH not allowed: exit 1 naming the run
+  EXPECT_EQ(run_wec(args + " --no-run --factors 1,2", log), 1);
+  EXPECT_NE(read(log).find("does not exist and running SPH was not allowed"), std::string::npos)
+      << read(log);
+  // a scene without that body: exit 2
+  EXPECT_EQ(run_wec(args + " --factors 0.5,1 --float wedge", log), 2);
+  EXPECT_NE(read(log).find("no element named 'wedge'"), std::string::npos) << read(log);
+  // factors without 1: exit 2
+  EXPECT_EQ(run_wec(args + " --factors 0.5,2", log), 2);
+}

@@ -1,0 +1,145 @@
+// Scene edits (calibration/scene_edit.hpp): keys of tables, [[bodies]] elements by name and by
+// index, appends, and clear errors; plan-side `set` reaches the derived scene file.
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <toml++/toml.h>
+
+#include "calibration/calibration_plan.hpp"
+#include "calibration/run_store.hpp"
+#include "calibration/scene_edit.hpp"
+#include "sph/input/parameter_dictionary.hpp"
+#include "tests/sph/io/temp_dir.hpp"
+
+using namespace wec::calibration;
+using wec::input::InputError;
+using wec::sph::io::testing::TempDir;
+
+namespace {
+
+const char* kScene = R"(# a comment
+[domain]
+dim = 2
+dp = 0.05
+
+[[bodies]]
+name = "paddle"
+[bodies.prescribed]
+H = 0.25
+
+[[bodies]]
+name = "float"
+[bodies.pto]
+C = 3.5e4
+
+[[probes]]
+kind = "density"
+)";
+
+std::string write(const std::string& file, const std::string& text) {
+  std::ofstream(file) << text;
+  return file;
+}
+
+}  // namespace
+
+TEST(SceneEdit, ReachesTablesAndArrayElements) {
+  TempDir dir("scene_edit");
+  const std::string f = write(dir.file("s.toml"), kScene);
+  const std::string text = edited_scene_text(
+      f, {"domain.dp=0.1", "bodies.float.pto.C=1234.5", "bodies.0.prescribed.H=0.5",
+          "probes+={kind = \"surface_elevation\", name = \"g\", position = [5.0]}", "time.end=3"});
+  EXPECT_NE(text.find("#   bodies.float.pto.C=1234.5"), std::string::npos);
+  const toml::table t = toml::parse(text);
+  EXPECT_DOUBLE_EQ(t["domain"]["dp"].value_or(0.0), 0.1);
+  EXPECT_DOUBLE_EQ(t["bodies"][1]["pto"]["C"].value_or(0.0), 1234.5);
+  EXPECT_DOUBLE_EQ(t["bodies"][0]["prescribed"]["H"].value_or(0.0), 0.5);
+  EXPECT_EQ(t["probes"].as_array()->size(), 2u);
+  EXPECT_EQ(t["probes"][1]["name"].value_or(std::string()), "g");
+  EXPECT_DOUBLE_EQ(t["time"]["end"].value_or(0.0), 3.0);
+  // no edits: the same table
+  EXPECT_EQ(toml::parse(edited_scene_text(f, {})), toml::parse(kScene));
+}
+
+TEST(SceneEdit, BadEditsAreClearErrors) {
+  TempDir dir("scene_edit_bad");
+  const std::string f = write(dir.file("s.toml"), kScene);
+  auto message = [&](const std::string& e) {
+    try {
+      edited_scene_text(f, {e});
+    } catch (const InputError& err) {
+      return std::string(err.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("bodies.wedge.pto.C=1").find("no element named 'wedge' (names: paddle, float)"),
+            std::string::npos);
+  EXPECT_NE(message("bodies.7.pto.C=1").find("no table at index 7"), std::string::npos);
+  EXPECT_NE(message("domain.dp.x=1").find("'domain.dp' is not a table"), std::string::npos);
+  EXPECT_NE(message("domain.dp").find("expected KEY=VALUE"), std::string::npos);
+  EXPECT_NE(message("domain.dp+=1").find("not an array"), std::string::npos);
+  EXPECT_NE(message("bodies.pto=1").find("is an array: name an element"), std::string::npos);
+}
+
+TEST(SceneEdit, PlanRunsUseTheDerivedScene) {
+  TempDir dir("scene_edit_plan");
+  write(dir.file("s.toml"), kScene);
+  write(dir.file("dev.toml"), "[device]\n");
+  write(dir.file("plan.toml"), R"([calibration]
+device = "dev.toml"
+output = "out.toml"
+runs = "runs"
+allow_incomplete = true
+[sph]
+dp = 0.1
+set = "domain.dp=0.1"
+[[free_decay]]
+name = "d1"
+scene = "s.toml"
+set = "bodies.float.pto.C=0; time.end=4"
+[[forced]]
+name = "f1"
+scene = "s.toml"
+period = 2.0
+[[forced]]
+name = "f2"
+scene = "s.toml"
+period = 2.0
+[[fixed]]
+name = "x1"
+scene = "s.toml"
+period = 2.0
+)");
+  const CalibrationPlan plan = read_calibration_plan(dir.file("plan.toml"));
+  ASSERT_EQ(plan.scene_edits.size(), 1u);
+  ASSERT_EQ(plan.runs[0].scene_edits.size(), 2u);
+  const std::string derived = run_scene_file(plan, plan.runs[0]);
+  EXPECT_EQ(derived, dir.file("runs/scenes/d1.toml"));
+  const toml::table t = toml::parse_file(derived);
+  EXPECT_DOUBLE_EQ(t["domain"]["dp"].value_or(0.0), 0.1);
+  EXPECT_DOUBLE_EQ(t["bodies"][1]["pto"]["C"].value_or(-1.0), 0.0);
+  EXPECT_DOUBLE_EQ(t["time"]["end"].value_or(0.0), 4.0);
+  // a run with only the plan-wide edit gets its own derived file too
+  EXPECT_EQ(run_scene_file(plan, plan.runs[1]), dir.file("runs/scenes/f1.toml"));
+  // a bad edit in a plan names the plan's key
+  write(dir.file("plan2.toml"), R"([calibration]
+device = "dev.toml"
+output = "out.toml"
+runs = "runs"
+allow_incomplete = true
+[sph]
+dp = 0.1
+set = "domain.dp"
+[[free_decay]]
+name = "d1"
+scene = "s.toml"
+)");
+  try {
+    read_calibration_plan(dir.file("plan2.toml"));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("plan2.toml:8:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("is not KEY=VALUE"), std::string::npos) << e.what();
+  }
+}

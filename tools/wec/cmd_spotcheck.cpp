@@ -1,0 +1,318 @@
+// `wec spotcheck DEVICE.toml --wave regular --H .. --T .. --scene SCENE`: the ROM's optimal PTO
+// damping checked with SPH. The ROM optimises C; SPH runs the scene (a hinged float with a linear
+// PTO in a wave tank) at C_opt × each factor (default 1/2, 1, 2); both mean powers, their relative
+// differences and whether SPH also ranks C_opt best go to OUT/spotcheck.json, and a plot of both
+// P(C) curves to OUT/spotcheck.png (tools/plot_spotcheck.py).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include "calibration/calibration_error.hpp"
+#include "calibration/run_store.hpp"
+#include "calibration/scene_edit.hpp"
+#include "calibration/sph_power.hpp"
+#include "rom/device_file.hpp"
+#include "rom/linear_theory.hpp"
+#include "rom/optimise.hpp"
+#include "rom/power.hpp"
+#include "sph/input/parameter_dictionary.hpp"
+#include "sph/version.hpp"
+#include "sph/waves/wave_theory.hpp"
+#include "tools/wec/commands.hpp"
+#include "tools/wec/json.hpp"
+#include "tools/wec/sph_launcher.hpp"
+
+namespace wec::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct SpotcheckOptions {
+  std::string device_file, scene, out = "out/spotcheck", runs;
+  std::string wave = "regular", fidelity, float_body = "float", paddle = "paddle";
+  double H = 0.25, T = 2.8, end_time = 0;
+  std::vector<std::string> device_sets, scene_sets;
+  std::vector<double> factors{0.5, 1.0, 2.0};
+  int periods = 3, threads = 1;
+  bool no_run = false, no_plot = false;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The element of an array of tables named `name`, or nullptr.
+const toml::table* named(const toml::table& root, const std::string& array,
+                         const std::string& name) {
+  if (const auto* a = root[array].as_array())
+    for (const auto& n : *a)
+      if (const auto* t = n.as_table())
+        if ((*t)["name"].value_or(std::string()) == name) return t;
+  return nullptr;
+}
+
+// When the incident wave has reached the float and the float's start-up transient has had two
+// periods to settle: paddle ramp + travel at the group velocity + 2 T. 0 when the scene does not
+// say where the paddle and the float are.
+double steady_from(const toml::table& scene, const SpotcheckOptions& o, double depth, double g) {
+  const auto* paddle = named(scene, "bodies", o.paddle);
+  const auto* body = named(scene, "bodies", o.float_body);
+  if (!paddle || !body) return 0.0;
+  const double x_paddle = (*paddle)["upper"][0].value_or(0.0);
+  const double x_float = (*body)["sphere_centre"][0].value_or(x_paddle);
+  const double ramp = (*paddle)["prescribed"]["ramp_periods"].value_or(0.0) * o.T;
+  const double omega = 2 * std::numbers::pi / o.T;
+  const double k = waves::wavenumber(omega, depth, g);
+  const double kh = k * depth;
+  const double cg = 0.5 * omega / k * (1 + 2 * kh / std::sinh(2 * kh));
+  return ramp + std::max(0.0, x_float - x_paddle) / cg + 2 * o.T;
+}
+
+std::string find_plot_tool() {
+  const fs::path exe(own_executable());
+  for (const fs::path& p :
+       {fs::path("tools/plot_spotcheck.py"), exe.parent_path() / "../../tools/plot_spotcheck.py",
+        exe.parent_path() / "../tools/plot_spotcheck.py"})
+    if (fs::is_regular_file(p)) return fs::absolute(p).lexically_normal().string();
+  return {};
+}
+
+int spotcheck(const SpotcheckOptions& o) {
+  const auto t_start = std::chrono::steady_clock::now();
+  if (o.wave != "regular")
+    throw input::InputError("--wave: the SPH spot-check makes regular waves only (--wave regular)");
+  if (o.factors.empty() ||
+      std::any_of(o.factors.begin(), o.factors.end(), [](double f) { return !(f > 0); }))
+    throw input::InputError("--factors: give positive multiples of C_opt, e.g. 0.5,1,2");
+  if (std::find(o.factors.begin(), o.factors.end(), 1.0) == o.factors.end())
+    throw input::InputError("--factors must include 1 (the ROM optimum itself)");
+  if (o.periods < 1) throw input::InputError("--periods must be >= 1");
+  const rom::Device device = rom::read_device_file(o.device_file, o.device_sets);
+  if (device.pto.kind != rom::PtoKind::Linear)
+    throw input::InputError(o.device_file +
+                            ": the SPH scenes model a linear PTO (cylinder damper); the device "
+                            "file's [pto] kind must be \"linear\"");
+  rom::Fidelity fid;
+  try {
+    fid = rom::Fidelity::parse(o.fidelity.empty() ? device.fidelity : o.fidelity);
+  } catch (const std::invalid_argument& e) {
+    throw input::InputError(std::string("--fidelity: ") + e.what());
+  }
+
+  // ---- the ROM: optimum and the P(C) curve around it ----
+  const auto t_rom = std::chrono::steady_clock::now();
+  const rom::RegularPowerProblem problem(device, fid, o.H, o.T);
+  const double C_lin = rom::linear_optimal_damping(problem.linear());
+  rom::OptimiseOptions oo;
+  oo.centre = C_lin;
+  const rom::Optimum opt = rom::optimise_damping([&](double C) { return problem.power(C); }, oo);
+  const double rom_seconds = seconds_since(t_rom);
+  std::vector<double> curve_C, curve_P;
+  const double f_lo = std::min(0.25, *std::min_element(o.factors.begin(), o.factors.end()));
+  const double f_hi = std::max(4.0, *std::max_element(o.factors.begin(), o.factors.end()));
+  for (int i = 0; i <= 40; ++i) {
+    const double C = opt.C_opt * f_lo * std::pow(f_hi / f_lo, i / 40.0);
+    curve_C.push_back(C);
+    curve_P.push_back(problem.power(C));
+  }
+  fmt::print("wec spotcheck: {} ({}), regular wave H = {:g} m, T = {:g} s\n", device.source,
+             fid.name(), o.H, o.T);
+  fmt::print("  ROM C_opt {:.5g} N·s/m, P_opt {:.5g} W ({} evaluations, {:.3f} s)\n", opt.C_opt,
+             opt.P_opt, opt.evaluations, rom_seconds);
+
+  // ---- SPH at each factor ----
+  const std::string runs = o.runs.empty() ? (fs::path(o.out) / "runs").string() : o.runs;
+  const std::string version = wec::version_string();
+  const calibration::RunLauncher launcher =
+      o.no_run ? calibration::RunLauncher{} : sph_launcher(o.threads);
+  struct Point {
+    double factor, C, P_rom, P_sph, t0, t1, wall;
+    int periods;
+    bool reused;
+    std::string dir, scene, source;
+    double dp;
+  };
+  std::vector<Point> points;
+  double steady = 0.0;
+  for (double f : o.factors) {
+    const double C = opt.C_opt * f;
+    std::vector<std::string> edits = o.scene_sets;
+    edits.push_back(fmt::format("bodies.{}.pto.C={:.6g}", o.float_body, C));
+    edits.push_back(fmt::format("bodies.{}.prescribed.H={:g}", o.paddle, o.H));
+    edits.push_back(fmt::format("bodies.{}.prescribed.T={:g}", o.paddle, o.T));
+    if (o.end_time > 0) edits.push_back(fmt::format("time.end={:g}", o.end_time));
+    const std::string tag = fmt::format("C{:.4g}", C);
+    const std::string scene_file = (fs::path(runs) / "scenes" / (tag + ".toml")).string();
+    const std::string text = calibration::edited_scene_text(o.scene, edits);
+    calibration::write_if_changed(scene_file, text);
+    const toml::table scene = toml::parse(text);
+    if (!named(scene, "bodies", o.float_body) ||
+        !(*named(scene, "bodies", o.float_body))["pto"].as_table())
+      throw input::InputError(fmt::format("{}: no body '{}' with a [bodies.pto] table (--float)",
+                                          o.scene, o.float_body));
+    steady = steady_from(scene, o, device.water.depth, device.water.gravity);
+    Point p{
+        f,  C, problem.power(C), 0, 0, 0, 0, 0, false, (fs::path(runs) / tag).string(), scene_file,
+        "", 0};
+    const auto t0 = std::chrono::steady_clock::now();
+    const calibration::RunRecord rec = calibration::obtain_run(
+        "'" + tag + "'", scene_file, p.dir, 0.0, false, launcher, version, std::cout, &p.reused);
+    p.wall = p.reused ? std::nan("") : seconds_since(t0);
+    const calibration::MeanPower mp =
+        calibration::mean_pto_power(rec, o.float_body, o.T, o.periods);
+    p.P_sph = mp.power;
+    p.t0 = mp.t0;
+    p.t1 = mp.t1;
+    p.periods = mp.periods;
+    p.source = mp.source;
+    p.dp = rec.dp;
+    points.push_back(p);
+  }
+
+  // ---- report ----
+  std::size_t best = 0, at_opt = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (points[i].P_sph > points[best].P_sph) best = i;
+    if (points[i].factor == 1.0) at_opt = i;
+  }
+  const bool ranks_best = best == at_opt;
+  const bool short_window = points[at_opt].t0 < steady;
+  fmt::print("  {:>8} {:>11} {:>11} {:>11} {:>9}  window\n", "C/C_opt", "C N·s/m", "P_rom W",
+             "P_sph W", "rel diff");
+  for (const auto& p : points)
+    fmt::print("  {:>8.3g} {:>11.5g} {:>11.5g} {:>11.5g} {:>8.1f}%  [{:.2f}, {:.2f}] s, {} T{}\n",
+               p.factor, p.C, p.P_rom, p.P_sph, 100 * (p.P_rom - p.P_sph) / p.P_sph, p.t0, p.t1,
+               p.periods, p.reused ? ", reused" : "");
+  fmt::print("  SPH ranks C_opt best: {}{}\n", ranks_best ? "yes" : "NO",
+             ranks_best ? "" : fmt::format(" (best: {:.3g} × C_opt)", points[best].factor));
+  if (short_window)
+    fmt::print(
+        "  WARNING: the averaging window starts at {:.2f} s, before the wave is steady at the "
+        "float (about {:.2f} s: paddle ramp + travel + 2 T); lengthen time.end\n",
+        points[at_opt].t0, steady);
+
+  fs::create_directories(o.out);
+  Json pts = Json::array();
+  for (const auto& p : points) {
+    Json j = Json::object();
+    j.set("factor", p.factor)
+        .set("C", p.C)
+        .set("P_rom", p.P_rom)
+        .set("P_sph", p.P_sph)
+        .set("rel_diff", (p.P_rom - p.P_sph) / p.P_sph)
+        .set("window", std::vector<double>{p.t0, p.t1})
+        .set("periods", p.periods)
+        .set("sph_series", p.source)
+        .set("dp", p.dp)
+        .set("run", p.dir)
+        .set("scene", p.scene)
+        .set("reused", p.reused)
+        .set("sph_wall_seconds", p.wall);
+    pts.push(j);
+  }
+  Json edits = Json::array();
+  Json j = Json::object();
+  std::string sets;
+  for (const auto& s : o.scene_sets) sets += (sets.empty() ? "" : "; ") + s;
+  j.set("device", device.source)
+      .set("fidelity", fid.name())
+      .set("wave", Json::object().set("kind", "regular").set("H", o.H).set("T", o.T))
+      .set("scene", o.scene)
+      .set("scene_edits", sets)
+      .set("code_version", version)
+      .set("C_opt", opt.C_opt)
+      .set("P_opt", opt.P_opt)
+      .set("rom_evaluations", opt.evaluations)
+      .set("rom_optimise_seconds", rom_seconds)
+      .set("points", pts)
+      .set("sph_best_factor", points[best].factor)
+      .set("sph_ranks_C_opt_best", ranks_best)
+      .set("steady_from", steady)
+      .set("window_before_steady", short_window)
+      .set("rom_curve_C", curve_C)
+      .set("rom_curve_P", curve_P)
+      .set("wall_seconds", seconds_since(t_start));
+  const std::string json = (fs::path(o.out) / "spotcheck.json").string();
+  j.write(json);
+  fmt::print("  wrote {}\n", json);
+  if (!o.no_plot) {
+    const std::string tool = find_plot_tool();
+    const std::string png = (fs::path(o.out) / "spotcheck.png").string();
+    if (tool.empty()) {
+      fmt::print("  no plot: tools/plot_spotcheck.py not found (run it from the repository)\n");
+    } else {
+      std::fflush(nullptr);
+      const int rc = std::system(
+          fmt::format("/usr/bin/python3 '{}' '{}' --out '{}'", tool, json, png).c_str());
+      if (rc != 0)
+        fmt::print("  plot FAILED: /usr/bin/python3 {} {} --out {}\n", tool, json, png);
+      else
+        fmt::print("  wrote {}\n", png);
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+void register_spotcheck_commands(CLI::App& app) {
+  auto o = std::make_shared<SpotcheckOptions>();
+  CLI::App* c = app.add_subcommand(
+      "spotcheck", "ROM-optimal PTO damping checked with SPH at C_opt and multiples of it");
+  c->add_option("device", o->device_file, "device file (TOML, see docs/DEVICE.md)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  c->add_option("--scene", o->scene,
+                "SPH scene: a hinged float with a linear PTO in a piston-paddle wave tank "
+                "(e.g. cases/wavestar_pto_2d.toml)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  c->add_option("--wave", o->wave, "wave kind (regular only)")->capture_default_str();
+  c->add_option("--H", o->H, "wave height, m")->capture_default_str();
+  c->add_option("--T", o->T, "wave period, s")->capture_default_str();
+  c->add_option("--factors", o->factors, "multiples of C_opt run in SPH")
+      ->delimiter(',')
+      ->capture_default_str();
+  c->add_option("--set", o->scene_sets,
+                "scene edit for every SPH run (KEY=VALUE, e.g. domain.dp=0.1; "
+                "bodies.NAME.key reaches a [[bodies]] element; see docs/CALIBRATION.md)");
+  c->add_option("--device-set", o->device_sets, "override a device-file key: KEY=VALUE");
+  c->add_option("--fidelity", o->fidelity, "ROM level (default: the device file's)");
+  c->add_option("--end-time", o->end_time, "SPH end time, s (default: the scene's time.end)");
+  c->add_option("--periods", o->periods, "wave periods averaged at the end of each SPH record")
+      ->capture_default_str();
+  c->add_option("--float", o->float_body, "the scene's PTO body")->capture_default_str();
+  c->add_option("--paddle", o->paddle, "the scene's wave paddle")->capture_default_str();
+  c->add_option("--out", o->out, "result folder (spotcheck.json, spotcheck.png)")
+      ->capture_default_str();
+  c->add_option("--runs", o->runs, "SPH run folders (default OUT/runs); matching runs are reused");
+  c->add_option("--threads", o->threads, "threads per SPH run")->capture_default_str();
+  c->add_flag("--no-run", o->no_run, "use only existing SPH runs; a missing run is an error");
+  c->add_flag("--no-plot", o->no_plot, "skip the PNG");
+  c->callback([o] {
+    try {
+      spotcheck(*o);
+    } catch (const input::InputError& e) {
+      std::cerr << "wec spotcheck: " << e.what() << "\n";
+      throw CLI::RuntimeError(2);
+    } catch (const toml::parse_error& e) {
+      std::cerr << "wec spotcheck: " << e.what() << "\n";
+      throw CLI::RuntimeError(2);
+    } catch (const std::exception& e) {
+      std::cerr << "wec spotcheck: " << e.what() << "\n";
+      throw CLI::RuntimeError(1);
+    }
+  });
+}
+
+}  // namespace wec::cli
