@@ -4,7 +4,8 @@
   plot_validation.py wave-tank RUN_DIR [--H 0.25 --T 2.8 --depth 3 --out fig.png]
       wave height (zero up-crossings) and period at each gauge after the ramp, and the two-gauge
       (Goda & Suzuki 1976) reflection coefficient from the first two gauges given by --pair.
-  plot_validation.py decay RUN_DIR [--out fig.png]    natural period of float.theta (zero crossings)
+  plot_validation.py decay RUN_DIR... [--t0 --t1 --label ... --out fig.png]
+      natural period and damping of float.theta: least-squares damped-sinusoid fit (+ zero crossings)
   plot_validation.py zhao RUN_DIR [--out fig.png]     wedge V(t), force on 0.2 m vs the Zhao 1996 data
 Prints one line per number; writes a PNG if --out is given.
 """
@@ -40,7 +41,7 @@ def wave_stats(t, eta, t0):
 def goda_reflection(t, e1, e2, dx, k, omega):
     """Two-gauge separation of incident and reflected amplitude at one frequency (Goda & Suzuki)."""
     def phasor(e):
-        return 2 * np.mean(e * np.exp(1j * omega * t))
+        return 2 * np.mean(e * np.exp(-1j * omega * t))  # the e^{i w t} component
     a1, a2 = phasor(e1), phasor(e2)
     # eta = Re[(A_i e^{-ikx} + A_r e^{ikx}) e^{i w t}] sampled at x = 0 and x = dx
     m = np.array([[1, 1], [np.exp(-1j * k * dx), np.exp(1j * k * dx)]])
@@ -89,26 +90,58 @@ def wave_tank(a):
         fig.savefig(a.out, dpi=120)
 
 
+def damped_fit(t, th):
+    """Least-squares fit th = eq + e^{-s t} (a cos w t + b sin w t): grid over (w, s), linear in the
+    rest. Returns (T_d = 2 pi / w, zeta = s / sqrt(s^2 + w^2), eq, rms residual)."""
+    t = t - t[0]
+    best = None
+    for w in np.linspace(2 * np.pi / 4.0, 2 * np.pi / 0.8, 400):
+        for sig in np.linspace(0.0, 2.0, 81):
+            e = np.exp(-sig * t)
+            A = np.column_stack([np.ones_like(t), e * np.cos(w * t), e * np.sin(w * t)])
+            c, *_ = np.linalg.lstsq(A, th, rcond=None)
+            r = np.sqrt(np.mean((A @ c - th) ** 2))
+            if best is None or r < best[0]:
+                best = (r, w, sig, c[0])
+    r, w, sig, eq = best
+    # refine w on a finer grid around the best one
+    for w2 in np.linspace(w - 0.02, w + 0.02, 81):
+        for sig2 in np.linspace(max(0.0, sig - 0.03), sig + 0.03, 13):
+            e = np.exp(-sig2 * t)
+            A = np.column_stack([np.ones_like(t), e * np.cos(w2 * t), e * np.sin(w2 * t)])
+            c, *_ = np.linalg.lstsq(A, th, rcond=None)
+            r2 = np.sqrt(np.mean((A @ c - th) ** 2))
+            if r2 < r:
+                r, w, sig, eq = r2, w2, sig2, c[0]
+    return 2 * np.pi / w, sig / np.hypot(sig, w), eq, r
+
+
 def decay(a):
-    s = series(a.run)
-    t, th = s["time"], s[a.channel]
-    m = t >= a.t0 if a.t0 is not None else np.ones_like(t, bool)
-    eq = np.mean(th[m][-int(len(th[m]) / 3):]) if a.equilibrium is None else a.equilibrium
-    down = crossings(t[m], -(th[m] - eq))
-    up = crossings(t[m], th[m] - eq)
-    both = np.sort(np.concatenate([up, down]))
-    if len(both) >= 3:
-        periods = 2 * np.diff(both)
-        print(f"natural period (mean of {len(periods)} half-cycles): {periods.mean():.3f} s; first {periods[:4]}")
-    print(f"theta: initial {th[0]:.4f} rad, max |theta - eq| after 1 s {np.abs(th[t > 1] - eq).max():.4f} rad")
+    curves = []
+    for run in a.run:
+        s = series(run)
+        t, th = s["time"], s[a.channel]
+        m = (t >= a.t0) if a.t0 is not None else (t > 0.0)
+        if a.t1 is not None:
+            m &= t <= a.t1
+        td, zeta, eq, r = damped_fit(t[m], th[m])
+        both = np.sort(np.concatenate([crossings(t[m], th[m] - eq), crossings(t[m], -(th[m] - eq))]))
+        half = 2 * np.diff(both)
+        print(f"{run}: damped-sinusoid fit over t in [{t[m][0]:.2f}, {t[m][-1]:.2f}] s: period {td:.3f} s, "
+              f"zeta {zeta:.3f}, equilibrium {eq:.4f} rad ({np.degrees(eq):.2f} deg), rms residual {r:.2e} rad; "
+              f"zero-crossing half-cycle periods {np.round(half, 3).tolist()}")
+        curves.append((run, t, th))
     if a.out:
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
         plt.figure(figsize=(7, 3))
-        plt.plot(t, th)
+        labels = a.label or [os.path.basename(os.path.normpath(r)) for r, _, _ in curves]
+        for (run, t, th), lab in zip(curves, labels):
+            plt.plot(t, th, label=lab)
         plt.xlabel("t (s)")
         plt.ylabel(a.channel + " (rad)")
+        plt.legend()
         plt.tight_layout()
         plt.savefig(a.out, dpi=120)
 
@@ -164,10 +197,11 @@ def main():
     w.add_argument("--pair", nargs=3, metavar=("G1", "G2", "DX"), default=None)
     w.add_argument("--out")
     d = sub.add_parser("decay")
-    d.add_argument("run")
+    d.add_argument("run", nargs="+")
     d.add_argument("--channel", default="float.theta")
-    d.add_argument("--t0", type=float, default=None)
-    d.add_argument("--equilibrium", type=float, default=None)
+    d.add_argument("--t0", type=float, default=None, help="fit from (s; default: after t = 0)")
+    d.add_argument("--t1", type=float, default=None, help="fit up to (s)")
+    d.add_argument("--label", nargs="+", default=None, help="legend labels, one per run")
     d.add_argument("--out")
     z = sub.add_parser("zhao")
     z.add_argument("run")

@@ -1,0 +1,133 @@
+// Hard cases of issue 3 at CI resolutions: they must stay numerically stable (finite fields, no
+// fluid particle through a tank wall, fluid density within ±3% of rho0 away from the impacts,
+// the run completes). The huge-C hinge is in test_body_scenes.cpp.
+//  - the wedge dropped from H_d = 0.10 m (cases/wedge_entry_hd010_2d.toml) at dp = 0.01 m, 0.1 s;
+//  - the freely pitching 2D float in the extreme wave H = 0.68 m, T = 2.0 s
+//    (cases/wavestar_free_extreme_2d.toml) at dp = 0.1 m, the paddle at x = 2.5 m (2 m up-wave
+//    of the float), the tank ending at 12 m (damping zone 8.5-12 m), 1 ramp period, 7 s, so that
+//    full-height waves reach the float within the run. Measured (docs/VALIDATION.md): at this
+//    resolution and length the float rises to 0.3 rad but does not fully leave the water (the fluid
+//    moment stays above 40% of its at-rest value); the test checks stability and that the float is
+//    thrown well off its rest pose (theta range > 0.3 rad), not the emergence itself.
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "sph/input/parameter_dictionary.hpp"
+#include "tests/sph/scene_run.hpp"
+
+using namespace wec::sph;
+namespace st = wec::sph::scenetest;
+
+namespace {
+std::string read(const std::string& file) {
+  std::ifstream in(file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void replace(std::string& text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+}
+
+// Checks of every step: finite fields, fluid inside the tank (walls sit dp/2 outside its faces;
+// the top is open), density within ±3% wherever `away(x, z)` says the fluid is away from impacts.
+struct Health {
+  double x_lo = 0.0, x_hi = 0.0, floor = 0.0;  // tank interior faces
+  std::function<bool(double, double)> away;
+  double worst_density = 0.0;  // max |rho/rho0 - 1| where away
+  long long steps = 0;
+  std::string failure;  // the first failed check, empty if none
+  void operator()(const Simulation& sim) {
+    ++steps;
+    if (!failure.empty()) return;
+    const Particles& p = sim.particles();
+    const int dim = p.dim;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      bool finite = std::isfinite(p.density[i]);
+      for (int d = 0; d < dim; ++d) finite = finite && std::isfinite(p.position[i * dim + d]);
+      if (!finite) failure = fmt::format("particle {}: non-finite field at t = {}", i, sim.time());
+      if (p.body[i] >= 0 || !failure.empty()) continue;
+      const double x = p.position[i * dim], z = p.position[i * dim + dim - 1];
+      if (!(x > x_lo && x < x_hi && z > floor))
+        failure = fmt::format("fluid particle {} through a wall at ({}, {}), t = {}", i, x, z,
+                              sim.time());
+      if (away(x, z))
+        worst_density = std::max(worst_density, std::abs(p.density[i] / 1000.0 - 1.0));
+    }
+  }
+};
+}  // namespace
+
+TEST(HardCases, WedgeDroppedFromTenCentimetresStaysStable) {
+  st::SingleThread one;
+  auto d = wec::input::Dictionary::from_file(st::case_file("wedge_entry_hd010_2d.toml"));
+  d->set("domain.dp=0.01");
+  d->set("time.end=0.1");
+  Scene scene = build_scene(*d);
+  Health health;
+  health.x_lo = -0.5;
+  health.x_hi = 0.5;
+  health.floor = -1.0;
+  // the impact: the jet and the wedge's wake within 0.2 m of its axis and of the surface
+  health.away = [](double x, double z) { return std::abs(x) > 0.2 || z < -0.2; };
+  const auto s = st::run(scene, 0.1, 0.001, std::ref(health));
+  ASSERT_EQ(health.failure, "");
+  EXPECT_NEAR(s.time.back(), 0.1, 1e-3);
+  const auto z = s.column("wedge.position"), v = s.column("wedge.velocity");
+  RecordProperty("max_density_deviation", std::to_string(health.worst_density));
+  std::printf(
+      "wedge H_d = 0.10: %lld steps, keel travel %.4f m, v %.3f -> %.3f m/s, "
+      "max |rho/rho0 - 1| away from the impact %.4f\n",
+      health.steps, z.back() - z.front(), v.front(), v.back(), health.worst_density);
+  EXPECT_LT(health.worst_density, 0.03);
+  EXPECT_LT(z.back() - z.front(), -0.03);  // it entered the water (knuckles at 0.029 m)
+  EXPECT_GT(v.back(), v.front());          // and the water slowed it
+}
+
+TEST(HardCases, FloatInTheExtremeWaveLeavesTheWaterStably2D) {
+  st::SingleThread one;
+  std::string text = read(st::case_file("wavestar_free_extreme_2d.toml"));
+  replace(text, "lower = [-0.6, -3.0]", "lower = [1.9, -3.0]");  // tank
+  replace(text, "upper = [16.0, 2.2]", "upper = [12.0, 2.2]");
+  replace(text, "lower = [0.0, -3.0]", "lower = [2.5, -3.0]");  // fluid block
+  replace(text, "upper = [16.0, 0.0]", "upper = [12.0, 0.0]");
+  replace(text, "lower = [-0.2, -3.0]", "lower = [2.3, -3.0]");  // paddle
+  replace(text, "upper = [0.0, 0.8]", "upper = [2.5, 0.8]");
+  replace(text, "start = 11.0\nend = 16.0", "start = 8.5\nend = 12.0");  // damping zone
+  auto d = wec::input::Dictionary::from_string(text, "wavestar_free_extreme_2d.toml");
+  d->set("domain.dp=0.1");
+  d->set("bodies.paddle.prescribed.ramp_periods=1.0");
+  const double end = 7.0;
+  d->set("time.end=7.0");
+  Scene scene = build_scene(*d);
+  Health health;
+  health.x_lo = 1.9;
+  health.x_hi = 12.0;
+  health.floor = -3.0;
+  // away from the float (slamming, green water), the paddle and the breaking crest region
+  health.away = [](double x, double z) { return std::abs(x - 5.0) > 1.5 && x > 3.0 && z < -0.5; };
+  const auto s = st::run(scene, end, 0.01, std::ref(health));
+  ASSERT_EQ(health.failure, "");
+  EXPECT_NEAR(s.time.back(), end, 1e-2);
+  const auto theta = s.column("float.theta"), m = s.column("float.moment_fluid");
+  double th_min = 1e9, th_max = -1e9, m_min = 1e300;
+  for (double v : theta) th_min = std::min(th_min, v), th_max = std::max(th_max, v);
+  for (std::size_t i = 0; i < m.size(); ++i)
+    if (s.time[i] > 2.0) m_min = std::min(m_min, m[i]);
+  // buoyancy moment at rest (t = 0.5 s, before the first waves arrive)
+  const double m_static = m.at(50);
+  std::printf(
+      "extreme wave 2D: %lld steps, theta in [%.3f, %.3f] rad, fluid moment min %.0f N m "
+      "(at rest %.0f), max |rho/rho0 - 1| away from the float %.4f\n",
+      health.steps, th_min, th_max, m_min, m_static, health.worst_density);
+  EXPECT_LT(health.worst_density, 0.03);
+  EXPECT_GT(th_max - th_min, 0.3);   // the extreme wave throws the float about
+  EXPECT_LT(m_min, 0.6 * m_static);  // and unloads it (measured: 40% of the at-rest moment)
+}

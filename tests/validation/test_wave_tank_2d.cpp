@@ -1,0 +1,56 @@
+// Validation (ctest -L validation): the 2D wave tank of the seed (cases/wave_tank_2d.toml, h = 3 m,
+// T = 2.8 s, H = 0.25 m, 16 m with a damping zone over the last 5 m) at dp = 0.1 m, 17 s.
+// After the ramp (2 periods) and the travel to the last gauge, every wave at the gauges before the
+// float position (x = 0.53, 2, 3, 4 m) has its height within 5% of H and its period within 1% of T
+// over at least 3 periods, and the two-gauge (x = 2, 4 m) reflection coefficient is below 10%
+// (the window starts after the wave reflected by the damping zone is back at the gauges).
+// Why not CI: 5 900 particles x 27 000 steps = 1.6e8 particle-steps, about 4 min on an idle core
+// and 20-80 min on the shared 2-core machine. Measured results: docs/VALIDATION.md.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "sph/input/parameter_dictionary.hpp"
+#include "sph/waves/wave_theory.hpp"
+#include "tests/sph/scene_run.hpp"
+#include "tests/sph/waves/wave_analysis.hpp"
+
+using namespace wec::sph;
+namespace st = wec::sph::scenetest;
+namespace wt = wec::sph::wavetest;
+
+TEST(WaveTank2D, HeightPeriodAndReflectionAtTheGaugesBeforeTheFloat) {
+  st::SingleThread one;
+  const double H = 0.25, T = 2.8, depth = 3.0, end = 17.0, t0 = 8.0;
+  auto d = wec::input::Dictionary::from_file(st::case_file("wave_tank_2d.toml"));
+  d->set("domain.dp=0.1");
+  d->set("time.end=17.0");
+  Scene scene = build_scene(*d);
+  const auto s = st::run(scene, end, 0.01);
+  for (const char* g : {"eta_p1", "eta_2", "eta_3", "eta_4"}) {
+    const auto w = wt::zero_upcrossing(s.time, s.column(g), t0);
+    ASSERT_GE(w.heights.size(), 3u) << g;
+    for (std::size_t i = 0; i < w.heights.size(); ++i) {
+      std::printf("%s wave %zu: H = %.4f m (%+.1f%%), T = %.4f s (%+.2f%%)\n", g, i, w.heights[i],
+                  100.0 * (w.heights[i] / H - 1.0), w.periods[i], 100.0 * (w.periods[i] / T - 1.0));
+      EXPECT_NEAR(w.heights[i] / H, 1.0, 0.05) << g << " wave " << i;
+      EXPECT_NEAR(w.periods[i] / T, 1.0, 0.01) << g << " wave " << i;
+    }
+  }
+  // two-gauge separation over a whole number of periods from t0
+  const double omega = 2.0 * M_PI / T, k = wec::waves::wavenumber(omega, depth, 9.81);
+  const int periods = static_cast<int>((end - t0) / T);
+  std::vector<double> t, e1, e2;
+  const auto a = s.column("eta_2"), b = s.column("eta_4");
+  for (std::size_t i = 0; i < s.time.size(); ++i)
+    if (s.time[i] >= t0 && s.time[i] < t0 + periods * T - 1e-9) {
+      t.push_back(s.time[i]);
+      e1.push_back(a[i]);
+      e2.push_back(b[i]);
+    }
+  const auto r = wt::two_gauge(t, e1, e2, 2.0, k, omega);
+  std::printf("two-gauge (x = 2, 4 m, %d periods): incident H = %.4f m, K_r = %.3f\n", periods,
+              2.0 * r.incident, r.reflected / r.incident);
+  EXPECT_LT(r.reflected / r.incident, 0.10);
+}
