@@ -114,6 +114,7 @@ CalibrationPlan read_calibration_plan(const std::string& file,
   if (!fs::is_regular_file(plan.device))
     cal.fail("device", fmt::format("device file '{}' does not exist", plan.device));
   plan.output = resolve(base, cal.string("output"));
+  plan.device_edits = string_list(cal, "device_set");
   plan.runs_directory = resolve(base, cal.string("runs"));
   plan.allow_incomplete = cal.boolean("allow_incomplete", false);
   plan.max_decay_residual =

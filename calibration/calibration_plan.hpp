@@ -29,14 +29,15 @@ struct PlannedRun {
 };
 
 struct CalibrationPlan {
-  std::string file;            // the plan file
-  std::string text;            // its text, for provenance
-  std::string device;          // device file to start from (geometry, mass, water, PTO kept)
-  std::string output;          // device file to write
-  std::string runs_directory;  // one folder per run: <runs>/<name>/run.h5
-  double dp = 0.0;             // m: every run must have this particle spacing
-  int threads = 0;             // for the SPH runs; 0 = the solver's default
-  bool same_commit = false;    // reuse only runs of this exact commit (else same version)
+  std::string file;    // the plan file
+  std::string text;    // its text, for provenance
+  std::string device;  // device file to start from (geometry, mass, water, PTO kept)
+  std::string output;  // device file to write
+  std::vector<std::string> device_edits;  // device_set: edits of the starting device file
+  std::string runs_directory;             // one folder per run: <runs>/<name>/run.h5
+  double dp = 0.0;                        // m: every run must have this particle spacing
+  int threads = 0;                        // for the SPH runs; 0 = the solver's default
+  bool same_commit = false;              // reuse only runs of this exact commit (else same version)
   std::vector<std::string> scene_edits;  // [sph] set: scene edits applied to every run first
   bool allow_incomplete = false;      // accept fewer runs than the minimum (tests, drafts)
   double max_decay_residual = 0.05;   // RMS misfit / amplitude of a free-decay fit

@@ -47,6 +47,10 @@ RunRecord read_run_record(const std::string& path) {
     r.h = h5::read_double_attribute(root, "h", r.file);
     r.c0 = h5::read_double_attribute(root, "c0", r.file);
     r.rho0 = h5::read_double_attribute(root, "rho0", r.file);
+    for (auto [name, value] :
+         {std::pair{"wall_seconds", &r.wall_seconds}, std::pair{"threads", &r.threads},
+          std::pair{"particle_steps_per_second", &r.particle_steps_per_second}})
+      if (H5Aexists(root, name) > 0) *value = h5::read_double_attribute(root, name, r.file);
     h5::Handle series = h5::open_group(file, "series", r.file);
     r.time = h5::read_doubles(series, "time", r.file);
     for (const auto& name : h5::children(series, r.file)) {

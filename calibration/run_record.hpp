@@ -1,6 +1,7 @@
 #pragma once
 // One SPH run as the calibration reads it: the root attributes and the /series of DIR/run.h5
 // (output contract, docs/OUTPUT.md). Snapshots are not read.
+#include <cmath>
 #include <map>
 #include <string>
 #include <vector>
@@ -12,6 +13,9 @@ struct RunRecord {
   std::string scene, version;
   int dim = 0;
   double dp = 0, h = 0, c0 = 0, rho0 = 0;
+  // summary attributes written at the end of a run (NaN when absent: the run did not finish)
+  double wall_seconds = std::nan(""), threads = std::nan(""),
+         particle_steps_per_second = std::nan("");
   std::vector<double> time;                           // /series/time, s
   std::map<std::string, std::vector<double>> series;  // every other /series dataset
   std::map<std::string, std::string> units;           // their `units` attributes

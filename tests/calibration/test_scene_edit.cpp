@@ -88,6 +88,7 @@ TEST(SceneEdit, PlanRunsUseTheDerivedScene) {
   write(dir.file("dev.toml"), "[device]\n");
   write(dir.file("plan.toml"), R"([calibration]
 device = "dev.toml"
+device_set = "water.depth=1.5"
 output = "out.toml"
 runs = "runs"
 allow_incomplete = true
@@ -113,6 +114,7 @@ period = 2.0
 )");
   const CalibrationPlan plan = read_calibration_plan(dir.file("plan.toml"));
   ASSERT_EQ(plan.scene_edits.size(), 1u);
+  ASSERT_EQ(plan.device_edits, std::vector<std::string>{"water.depth=1.5"});
   ASSERT_EQ(plan.runs[0].scene_edits.size(), 2u);
   const std::string derived = run_scene_file(plan, plan.runs[0]);
   EXPECT_EQ(derived, dir.file("runs/scenes/d1.toml"));

@@ -8,10 +8,12 @@
 #include <sstream>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "calibration/calibrate.hpp"
 #include "calibration/calibration_error.hpp"
 #include "calibration/device_body_model.hpp"
+#include "calibration/scene_edit.hpp"
 #include "rom/device_file.hpp"
 #include "sph/input/parameter_dictionary.hpp"
 #include "sph/version.hpp"
@@ -41,7 +43,8 @@ int calibrate(const CalibrateOptions& o) {
   // the same text `wec run` stores in run.h5, so same_commit compares like with like
   const std::string version = wec::version_string();
   const calibration::CalibrationPlan plan = calibration::read_calibration_plan(o.plan, o.overrides);
-  const rom::Device device = rom::read_device_file(plan.device);
+  // the starting device, with the plan's edits (e.g. the SPH tank's water depth)
+  const rom::Device device = rom::read_device_file(plan.device, plan.device_edits);
   std::cout << fmt::format("wec calibrate {}: {} runs at dp = {} m in {}\n", o.plan,
                            plan.runs.size(), plan.dp, plan.runs_directory);
   const auto runs = calibration::obtain_runs(
@@ -66,8 +69,13 @@ int calibrate(const CalibrateOptions& o) {
   if (!result.problems.empty()) header.push_back("POOR FITS ACCEPTED: see provenance.problems");
   auto prov = result.provenance;
   prov["calibration_plan"] = read_text(plan.file);
-  const std::string text =
-      calibration::device_file_text(read_text(plan.device), result.table, prov, header);
+  if (!plan.device_edits.empty())
+    header.push_back("Starting device file edited by the plan's device_set: " +
+                     fmt::format("{}", fmt::join(plan.device_edits, "; ")));
+  const std::string base = plan.device_edits.empty()
+                               ? read_text(plan.device)
+                               : calibration::edited_scene_text(plan.device, plan.device_edits);
+  const std::string text = calibration::device_file_text(base, result.table, prov, header);
   calibration::write_text_file(plan.output, text);
   rom::read_device_file(plan.output);  // what was written must read back as a device file
   std::cout << fmt::format("wrote {}\n", plan.output);

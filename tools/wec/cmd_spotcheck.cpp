@@ -245,6 +245,19 @@ int spotcheck(const SpotcheckOptions& o) {
   const std::string json = (fs::path(o.out) / "spotcheck.json").string();
   j.write(json);
   fmt::print("  wrote {}\n", json);
+  // the same points as TOML, for `wec study accuracy` (which reads them back)
+  {
+    std::ofstream t((fs::path(o.out) / "spotcheck.toml").string());
+    t << fmt::format(
+             "# wec spotcheck result (see spotcheck.json)\ndevice = {}\nfidelity = \"{}\"\n",
+             Json::quote(fs::absolute(o.device_file).string()), fid.name())
+      << fmt::format("H = {:.10g}\nT = {:.10g}\nC_opt = {:.10g}\n", o.H, o.T, opt.C_opt);
+    for (const auto& p : points)
+      t << fmt::format(
+          "[[points]]\nfactor = {:.10g}\nC = {:.10g}\nP_rom = {:.10g}\nP_sph = {:.10g}\n"
+          "dp = {:.10g}\n",
+          p.factor, p.C, p.P_rom, p.P_sph, p.dp);
+  }
   if (!o.no_plot) {
     const std::string tool = find_plot_tool();
     const std::string png = (fs::path(o.out) / "spotcheck.png").string();

@@ -1,0 +1,23 @@
+#include "calibration/convergence.hpp"
+
+#include <cmath>
+
+namespace wec::calibration {
+
+double observed_order(double h1, double h2, double h3, double f1, double f2, double f3) {
+  const double e21 = f2 - f1, e32 = f3 - f2;
+  if (e21 == 0 || e32 == 0 || e32 / e21 < 0) return std::nan("");
+  const double r21 = h2 / h1, r32 = h3 / h2;
+  const double l = std::log(e32 / e21);
+  double p = l / std::log(r21);
+  for (int i = 0; i < 200; ++i) {
+    const double q = std::log((std::pow(r21, p) - 1) / (std::pow(r32, p) - 1));
+    const double next = std::abs(l + q) / std::log(r21);
+    if (!std::isfinite(next)) return std::nan("");
+    if (std::abs(next - p) < 1e-12) return next;
+    p = next;
+  }
+  return p;
+}
+
+}  // namespace wec::calibration

@@ -1,0 +1,55 @@
+// `wec study accuracy --skip-sph`: the ROM fidelity part against a spot-check result. The SPH
+// power at C_opt is set to the linear ROM's own power there, so the linear level must show a 0%
+// error and the others their (nonzero) difference from it; every level is timed.
+#include <fstream>
+#include <regex>
+
+#include <gtest/gtest.h>
+
+#include "tests/calibration/cli_helpers.hpp"
+#include "tests/sph/io/temp_dir.hpp"
+
+using wec::calibration::clitest::read;
+using wec::calibration::clitest::run_wec;
+using wec::sph::io::testing::TempDir;
+
+TEST(WecStudyAccuracy, RomFidelityLevelsAgainstASpotcheck) {
+  TempDir dir("cmd_study");
+  const std::string dev = WECSPH_SOURCE_DIR "/cases/wavestar_2d.linear-theory.toml";
+  ASSERT_EQ(run_wec("optimise " + dev + " --H 0.1 --T 2.0 --fidelity linear -q", dir.file("o.txt")),
+            0);
+  std::smatch m;
+  const std::string opt = read(dir.file("o.txt"));
+  ASSERT_TRUE(std::regex_search(opt, m, std::regex("C_opt ([0-9.e+]+) .* P_opt ([0-9.e+]+) W")))
+      << opt;
+  const double C = std::stod(m[1]), P = std::stod(m[2]);
+  std::ofstream(dir.file("spotcheck.toml"))
+      << "device = \"" << dev << "\"\nH = 0.1\nT = 2.0\nC_opt = " << C
+      << "\n[[points]]\nfactor = 1\nC = " << C << "\nP_rom = " << P << "\nP_sph = " << P
+      << "\ndp = 0.1\n[[points]]\nfactor = 2\nC = " << 2 * C << "\nP_rom = 1\nP_sph = " << P
+      << "\ndp = 0.1\n";
+  const std::string out = dir.file("acc");
+  ASSERT_EQ(run_wec("study accuracy --skip-sph --device " + dev + " --spotcheck " +
+                        dir.file("spotcheck.toml") + " --out " + out + " --doc " +
+                        dir.file("ACCURACY.md"),
+                    dir.file("log.txt")),
+            0)
+      << read(dir.file("log.txt"));
+  const std::string md = read(dir.file("ACCURACY.md"));
+  EXPECT_NE(md.find("| linear | 1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| +0.0% |"), std::string::npos) << md;  // linear at C_opt: its own power
+  for (const char* level :
+       {"| nonlinear-hydrostatics |", "radiation-memory |", "nonlinear-froude-krylov |"})
+    EXPECT_NE(md.find(level), std::string::npos) << level << "\n" << md;
+  EXPECT_NE(md.find("wec study accuracy --device"), std::string::npos) << md;  // the command
+  const std::string csv = read(out + "/fidelity.csv");
+  int lines = 0;
+  for (char c : csv) lines += c == '\n';
+  EXPECT_EQ(lines, 1 + 4 * 2) << csv;
+  // a file that is not a spot-check result: exit 2
+  std::ofstream(dir.file("bad.toml")) << "x = 1\n";
+  EXPECT_EQ(
+      run_wec("study accuracy --skip-sph --spotcheck " + dir.file("bad.toml") + " --out " + out,
+              dir.file("log.txt")),
+      2);
+}

@@ -1,0 +1,25 @@
+// Observed order of convergence (calibration/convergence.hpp).
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "calibration/convergence.hpp"
+
+using wec::calibration::observed_order;
+
+TEST(ObservedOrder, RecoversThePowerOfAnExactErrorLaw) {
+  for (double p : {1.0, 1.5, 2.0}) {
+    auto f = [&](double h) { return 3.0 + 0.7 * std::pow(h, p); };
+    EXPECT_NEAR(observed_order(0.05, 0.1, 0.2, f(0.05), f(0.1), f(0.2)), p, 1e-9) << p;
+    // non-constant ratio
+    EXPECT_NEAR(observed_order(0.1, 0.14, 0.2, f(0.1), f(0.14), f(0.2)), p, 1e-8) << p;
+  }
+  // decreasing from above or below: the same order
+  auto g = [](double h) { return 1.0 - 2.0 * h * h; };
+  EXPECT_NEAR(observed_order(0.1, 0.14, 0.2, g(0.1), g(0.14), g(0.2)), 2.0, 1e-8);
+}
+
+TEST(ObservedOrder, OscillatoryOrFlatHasNoOrder) {
+  EXPECT_TRUE(std::isnan(observed_order(0.1, 0.14, 0.2, 1.0, 1.1, 1.05)));
+  EXPECT_TRUE(std::isnan(observed_order(0.1, 0.14, 0.2, 1.0, 1.0, 1.05)));
+}

@@ -1,0 +1,379 @@
+// `wec study accuracy`: what accuracy costs in time.
+//  (a) SPH resolution study at three or more dp: the free-decay natural period (whole-trajectory
+//      fit, calibration/free_decay_fit) and the wave height at the float position (first
+//      harmonic of a gauge in the empty tank); error against the finest dp and against theory
+//      (the device file's linear natural period; the paddle's target height), wall time, and the
+//      observed order of convergence;
+//  (b) ROM fidelity levels against SPH spot-checks (`wec spotcheck` results): error in mean
+//      power and time per evaluation.
+// Writes OUT/resolution.csv, OUT/fidelity.csv, OUT/ACCURACY.md and OUT/accuracy.png
+// (tools/plot_accuracy.py); --doc FILE copies the markdown there and the PNG beside it.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <numbers>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include "calibration/calibration_error.hpp"
+#include "calibration/convergence.hpp"
+#include "calibration/device_body_model.hpp"
+#include "calibration/fourier_projection.hpp"
+#include "calibration/free_decay_fit.hpp"
+#include "calibration/pitch_decay_model.hpp"
+#include "calibration/run_store.hpp"
+#include "calibration/scene_edit.hpp"
+#include "rom/device_file.hpp"
+#include "rom/power.hpp"
+#include "sph/input/parameter_dictionary.hpp"
+#include "sph/version.hpp"
+#include "tools/wec/commands.hpp"
+#include "tools/wec/sph_launcher.hpp"
+
+namespace wec::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+using calibration::RunRecord;
+
+struct StudyOptions {
+  std::string device = "cases/wavestar_2d.linear-theory.toml";
+  std::string decay_scene = "cases/wavestar_decay_2d.toml";
+  std::string wave_scene = "cases/wave_tank_2d.toml";
+  std::vector<double> dps{0.2, 0.14, 0.1};
+  std::vector<std::string> decay_sets, wave_sets, spotchecks;
+  double decay_end = 5.0, wave_end = 12.0, H = 0.1, T = 2.0;
+  std::string gauge = "eta_5", paddle = "paddle", body = "float";
+  int periods = 3, threads = 1;
+  std::string out = "out/accuracy", runs, doc;
+  bool no_run = false, skip_sph = false;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Linear interpolation in a table (end values outside).
+double interp(const std::vector<double>& x, const std::vector<double>& y, double v) {
+  if (v <= x.front()) return y.front();
+  if (v >= x.back()) return y.back();
+  const auto i = static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), v) - x.begin());
+  const double w = (v - x[i - 1]) / (x[i] - x[i - 1]);
+  return (1 - w) * y[i - 1] + w * y[i];
+}
+
+// Linear-theory natural period of the device file: 2π sqrt((I + I_a(ω_n))/K), by fixed point.
+double theory_period(const rom::Device& d, const calibration::BodyModel& b) {
+  const auto eq = calibration::find_equilibrium(b.hydrostatic_moment, 0.0);
+  double w = std::sqrt(eq.stiffness / (b.inertia + d.hydro.added_inertia.front()));
+  for (int i = 0; i < 50; ++i)
+    w = std::sqrt(eq.stiffness / (b.inertia + interp(d.hydro.omega, d.hydro.added_inertia, w)));
+  return 2 * std::numbers::pi / w;
+}
+
+struct Level {
+  double dp = 0, value = 0, wall = 0, rate = 0;
+  double residual = 0;  // fit residual (decay) or unexplained share (wave)
+  bool reused = false;
+};
+
+std::string dp_tag(double dp) {
+  return fmt::format("dp{:g}", dp);
+}
+
+RunRecord obtain(const StudyOptions& o, const std::string& runs, const std::string& name,
+                 const std::string& scene, const std::vector<std::string>& edits, double dp,
+                 Level& level) {
+  const std::string file = (fs::path(runs) / "scenes" / (name + ".toml")).string();
+  calibration::write_if_changed(file, calibration::edited_scene_text(scene, edits));
+  const RunRecord rec =
+      calibration::obtain_run("'" + name + "'", file, (fs::path(runs) / name).string(), dp, false,
+                              o.no_run ? calibration::RunLauncher{} : sph_launcher(o.threads),
+                              wec::version_string(), std::cout, &level.reused);
+  level.dp = dp;
+  level.wall = rec.wall_seconds;
+  level.rate = rec.particle_steps_per_second;
+  return rec;
+}
+
+struct FidelityRow {
+  std::string spotcheck, level;
+  double H = 0, T = 0, C = 0, factor = 0, P_rom = 0, P_sph = 0, seconds_per_eval = 0, dp = 0;
+};
+
+std::vector<FidelityRow> fidelity_study(const std::string& file) {
+  toml::table t;
+  try {
+    t = toml::parse_file(file);
+  } catch (const toml::parse_error& e) {
+    throw input::InputError(fmt::format("{}: {}", file, e.description()));
+  }
+  const std::string device_file = t["device"].value_or(std::string());
+  const double H = t["H"].value_or(0.0), T = t["T"].value_or(0.0);
+  const auto* pts = t["points"].as_array();
+  if (device_file.empty() || !(H > 0) || !(T > 0) || !pts)
+    throw input::InputError(file + ": not a `wec spotcheck` spotcheck.toml");
+  const rom::Device device = rom::read_device_file(device_file);
+  std::vector<FidelityRow> rows;
+  for (const char* level : {"linear", "nonlinear-hydrostatics", "+radiation-memory",
+                            "+radiation-memory+nonlinear-froude-krylov"}) {
+    const rom::Fidelity fid = rom::Fidelity::parse(level);
+    const rom::RegularPowerProblem problem(device, fid, H, T);
+    for (const auto& n : *pts) {
+      const auto& p = *n.as_table();
+      FidelityRow r{file,
+                    fid.name(),
+                    H,
+                    T,
+                    p["C"].value_or(0.0),
+                    p["factor"].value_or(0.0),
+                    0,
+                    p["P_sph"].value_or(0.0),
+                    0,
+                    p["dp"].value_or(0.0)};
+      const auto t0 = std::chrono::steady_clock::now();
+      r.P_rom = problem.power(r.C);
+      r.seconds_per_eval = seconds_since(t0);
+      rows.push_back(r);
+    }
+  }
+  return rows;
+}
+
+std::string fmt_or_dash(double v, const char* f) {
+  return std::isfinite(v) ? fmt::format(fmt::runtime(f), v) : std::string("–");
+}
+
+// The options as a command line that reproduces this study.
+std::string command_line(const StudyOptions& o) {
+  auto q = [](const std::string& s) {
+    return s.find_first_of(" ;=[]\"") == std::string::npos ? s : "'" + s + "'";
+  };
+  std::string c = "wec study accuracy --device " + q(o.device);
+  if (!o.skip_sph) {
+    std::string dps;
+    for (double d : o.dps) dps += (dps.empty() ? "" : ",") + fmt::format("{:g}", d);
+    c += fmt::format(" --decay-scene {} --wave-scene {} --dp {} --decay-end {:g} --wave-end {:g}",
+                     q(o.decay_scene), q(o.wave_scene), dps, o.decay_end, o.wave_end);
+    c += fmt::format(" --H {:g} --T {:g} --gauge {} --periods {}", o.H, o.T, o.gauge, o.periods);
+    for (const auto& s : o.decay_sets) c += " --decay-set " + q(s);
+    for (const auto& s : o.wave_sets) c += " --wave-set " + q(s);
+  } else {
+    c += " --skip-sph";
+  }
+  for (const auto& s : o.spotchecks) c += " --spotcheck " + q(s);
+  c += " --out " + q(o.out);
+  if (!o.runs.empty()) c += " --runs " + q(o.runs);
+  if (!o.doc.empty()) c += " --doc " + q(o.doc);
+  return c;
+}
+
+int study_accuracy(const StudyOptions& o) {
+  if (o.dps.size() < 3 && !o.skip_sph)
+    throw input::InputError("--dp: a resolution study needs three or more spacings");
+  std::vector<double> dps = o.dps;
+  std::sort(dps.begin(), dps.end(), std::greater<>());  // coarse to fine
+  const std::string runs = o.runs.empty() ? (fs::path(o.out) / "runs").string() : o.runs;
+  fs::create_directories(o.out);
+  const rom::Device device = rom::read_device_file(o.device);
+  const calibration::BodyModel body = calibration::body_model_of(device);
+  const double T_theory = theory_period(device, body);
+  std::ostringstream md;
+  md << "# Accuracy and cost\n\n"
+     << "GENERATED by `wec study accuracy` (wec " << wec::version_string()
+     << "); every number below is from that run. The command line:\n\n```\n"
+     << command_line(o) << "\n```\n\n";
+
+  std::vector<Level> decay, wave;
+  if (!o.skip_sph) {
+    // ---- (a) resolution: free-decay period and wave height at the float ----
+    for (double dp : dps) {
+      std::vector<std::string> e = o.decay_sets;
+      e.push_back(fmt::format("domain.dp={:g}", dp));
+      e.push_back(fmt::format("time.end={:g}", o.decay_end));
+      Level l;
+      const RunRecord rec = obtain(o, runs, "decay_" + dp_tag(dp), o.decay_scene, e, dp, l);
+      calibration::DecayRecord d{"decay_" + dp_tag(dp), rec.time, rec.channel(o.body + ".theta")};
+      calibration::FreeDecayOptions fo;
+      fo.simulator = body.decay_simulator;
+      const std::vector<calibration::DecayRecord> one{d};
+      const auto fit = calibration::fit_free_decay(
+          one, calibration::PitchDecayModel{body.inertia, body.hydrostatic_moment}, fo);
+      l.value = fit.natural_period;
+      l.residual = fit.residual.front();
+      decay.push_back(l);
+      fmt::print("  decay dp {:g} m: natural period {:.4f} s (residual {:.3g})\n", dp, l.value,
+                 l.residual);
+    }
+    for (double dp : dps) {
+      std::vector<std::string> e = o.wave_sets;
+      e.push_back(fmt::format("domain.dp={:g}", dp));
+      e.push_back(fmt::format("bodies.{}.prescribed.H={:g}", o.paddle, o.H));
+      e.push_back(fmt::format("bodies.{}.prescribed.T={:g}", o.paddle, o.T));
+      e.push_back(fmt::format("time.end={:g}", o.wave_end));
+      Level l;
+      const RunRecord rec = obtain(o, runs, "wave_" + dp_tag(dp), o.wave_scene, e, dp, l);
+      const auto& eta = rec.channel(o.gauge);
+      const double omega = 2 * std::numbers::pi / o.T;
+      const auto w =
+          calibration::whole_periods(o.T, rec.time.back() - o.periods * o.T, rec.time.back());
+      const auto h1 = calibration::project_harmonic(rec.time, eta, omega, 1, w);
+      const double mean = calibration::window_mean(rec.time, eta, w);
+      const std::vector<calibration::Harmonic> hs{h1};
+      l.value = 2 * h1.amplitude();
+      l.residual = calibration::unexplained_fraction(rec.time, eta, omega, mean, hs, w);
+      wave.push_back(l);
+      fmt::print("  wave dp {:g} m: height at {} {:.4f} m (target {:g} m)\n", dp, o.gauge, l.value,
+                 o.H);
+    }
+    std::ofstream csv((fs::path(o.out) / "resolution.csv").string());
+    csv << "quantity,dp,value,error_vs_finest,error_vs_theory,wall_seconds,particle_steps_per_"
+           "second,residual\n";
+    auto table = [&](const std::string& what, const std::vector<Level>& ls, double theory,
+                     const std::string& unit, const std::string& theory_name) {
+      const double finest = ls.back().value;
+      const std::size_t n = ls.size();
+      const double p =
+          calibration::observed_order(ls[n - 1].dp, ls[n - 2].dp, ls[n - 3].dp, ls[n - 1].value,
+                                      ls[n - 2].value, ls[n - 3].value);
+      md << "| dp (m) | " << what << " (" << unit << ") | error vs finest | error vs "
+         << theory_name
+         << " | fit residual | wall time (s) | particle-steps/s |\n|---|---|---|---|---|---|---|\n";
+      for (const auto& l : ls) {
+        const double ef = (l.value - finest) / finest, et = (l.value - theory) / theory;
+        md << fmt::format("| {:g} | {:.4f} | {:+.2f}% | {:+.2f}% | {:.3g} | {} | {} |\n", l.dp,
+                          l.value, 100 * ef, 100 * et, l.residual, fmt_or_dash(l.wall, "{:.0f}"),
+                          fmt_or_dash(l.rate, "{:.3g}"));
+        csv << fmt::format("{},{},{:.8g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n", what, l.dp, l.value,
+                           ef, et, l.wall, l.rate, l.residual);
+      }
+      md << fmt::format(
+          "\nObserved order of convergence (finest three): {}\n\n",
+          std::isfinite(p) ? fmt::format("{:.2f}", p) : std::string("not monotone (no order)"));
+    };
+    md << "## (a) SPH resolution\n\n### Free-decay natural period\n\n"
+       << fmt::format(
+              "Scene `{}` with the edits `{}`, released as in the file; natural period "
+              "2π sqrt((I + I_a)/K) from the whole-trajectory fit (docs/CALIBRATION.md). Theory: "
+              "the device file `{}`, {:.4f} s.\n\n",
+              o.decay_scene, fmt::format("time.end={:g}", o.decay_end), o.device, T_theory);
+    table("natural period", decay, T_theory, "s", "linear theory");
+    md << "### Wave height at the float position\n\n"
+       << fmt::format(
+              "Scene `{}` (no float), paddle H = {:g} m, T = {:g} s, {:g} s; height = 2 × the "
+              "first harmonic of `{}` over the last {} periods. Theory: the paddle's target "
+              "height (linear wavemaker theory).\n\n",
+              o.wave_scene, o.H, o.T, o.wave_end, o.gauge, o.periods);
+    table("wave height", wave, o.H, "m", "target");
+  }
+
+  // ---- (b) ROM fidelity against SPH spot-checks ----
+  std::vector<FidelityRow> rows;
+  for (const auto& s : o.spotchecks) {
+    auto r = fidelity_study(s);
+    rows.insert(rows.end(), r.begin(), r.end());
+  }
+  if (!rows.empty()) {
+    std::ofstream csv((fs::path(o.out) / "fidelity.csv").string());
+    csv << "spotcheck,level,H,T,factor,C,P_rom,P_sph,rel_error,seconds_per_evaluation,sph_dp\n";
+    md << "## (b) ROM fidelity against SPH spot-checks\n\n"
+       << "Mean power of each ROM level at the spot-check dampings, against SPH's; time per "
+          "evaluation is the wall time of one mean-power evaluation (CVODE, 3 ramp + 5+ "
+          "transient + 30 averaged periods).\n\n"
+       << "| spot-check | level | C/C_opt | C (N·s/m) | P_rom (W) | P_sph (W) | error | time per "
+          "evaluation (ms) |\n|---|---|---|---|---|---|---|---|\n";
+    for (const auto& r : rows) {
+      const double err = (r.P_rom - r.P_sph) / r.P_sph;
+      md << fmt::format(
+          "| H {:g} T {:g} (SPH dp {:g}) | {} | {:g} | {:.5g} | {:.4g} | {:.4g} | "
+          "{:+.1f}% | {:.2f} |\n",
+          r.H, r.T, r.dp, r.level, r.factor, r.C, r.P_rom, r.P_sph, 100 * err,
+          1e3 * r.seconds_per_eval);
+      csv << fmt::format("{},{},{},{},{},{:.8g},{:.8g},{:.8g},{:.6g},{:.6g},{}\n", r.spotcheck,
+                         r.level, r.H, r.T, r.factor, r.C, r.P_rom, r.P_sph, err,
+                         r.seconds_per_eval, r.dp);
+    }
+    md << "\n";
+  }
+  const std::string md_file = (fs::path(o.out) / "ACCURACY.md").string();
+  const std::string png = (fs::path(o.out) / "accuracy.png").string();
+  md << "![error against cost](accuracy.png)\n\n`accuracy.png`: `tools/plot_accuracy.py " << o.out
+     << "` (left: SPH error against wall time per dp; right: ROM power error against time per "
+        "evaluation per level).\n";
+  {
+    std::ofstream f(md_file);
+    f << md.str();
+  }
+  fmt::print("  wrote {}\n", md_file);
+  const fs::path exe(own_executable());
+  std::string tool;
+  for (const fs::path& p :
+       {fs::path("tools/plot_accuracy.py"), exe.parent_path() / "../../tools/plot_accuracy.py"})
+    if (fs::is_regular_file(p)) tool = fs::absolute(p).lexically_normal().string();
+  if (tool.empty() ||
+      std::system(fmt::format("/usr/bin/python3 '{}' '{}' --out '{}'", tool, o.out, png).c_str()))
+    fmt::print("  plot FAILED or tools/plot_accuracy.py not found\n");
+  if (!o.doc.empty()) {
+    const fs::path doc(o.doc);
+    const std::string png_name = "accuracy.png";
+    fs::copy_file(md_file, doc, fs::copy_options::overwrite_existing);
+    if (fs::exists(png))
+      fs::copy_file(png, doc.parent_path() / png_name, fs::copy_options::overwrite_existing);
+    fmt::print("  wrote {} and {}\n", o.doc, (doc.parent_path() / png_name).string());
+  }
+  return 0;
+}
+
+}  // namespace
+
+void register_study_commands(CLI::App& app) {
+  CLI::App* study = app.add_subcommand("study", "Studies: accuracy (what accuracy costs)");
+  study->require_subcommand(1);
+  auto o = std::make_shared<StudyOptions>();
+  CLI::App* c = study->add_subcommand(
+      "accuracy", "SPH resolution study and ROM fidelity levels against SPH spot-checks");
+  c->add_option("--device", o->device, "device file (theory, ROM)")->capture_default_str();
+  c->add_option("--decay-scene", o->decay_scene, "free-decay scene")->capture_default_str();
+  c->add_option("--wave-scene", o->wave_scene, "empty wave tank scene")->capture_default_str();
+  c->add_option("--dp", o->dps, "particle spacings (three or more)")
+      ->delimiter(',')
+      ->capture_default_str();
+  c->add_option("--decay-set", o->decay_sets, "scene edit for the decay runs (KEY=VALUE)");
+  c->add_option("--wave-set", o->wave_sets, "scene edit for the wave runs (KEY=VALUE)");
+  c->add_option("--decay-end", o->decay_end, "decay run length, s")->capture_default_str();
+  c->add_option("--wave-end", o->wave_end, "wave run length, s")->capture_default_str();
+  c->add_option("--H", o->H, "wave height, m")->capture_default_str();
+  c->add_option("--T", o->T, "wave period, s")->capture_default_str();
+  c->add_option("--gauge", o->gauge, "wave gauge at the float position")->capture_default_str();
+  c->add_option("--periods", o->periods, "periods analysed at the end of each wave run")
+      ->capture_default_str();
+  c->add_option("--spotcheck", o->spotchecks,
+                "a `wec spotcheck` result (DIR/spotcheck.toml) for the ROM fidelity study");
+  c->add_option("--out", o->out, "result folder")->capture_default_str();
+  c->add_option("--runs", o->runs, "SPH run folders (default OUT/runs); matching runs reused");
+  c->add_option("--doc", o->doc, "also write the markdown here (e.g. docs/ACCURACY.md)");
+  c->add_option("--threads", o->threads, "threads per SPH run")->capture_default_str();
+  c->add_flag("--no-run", o->no_run, "use only existing runs");
+  c->add_flag("--skip-sph", o->skip_sph, "only the ROM fidelity part (b)");
+  c->callback([o] {
+    try {
+      study_accuracy(*o);
+    } catch (const input::InputError& e) {
+      std::cerr << "wec study accuracy: " << e.what() << "\n";
+      throw CLI::RuntimeError(2);
+    } catch (const std::exception& e) {
+      std::cerr << "wec study accuracy: " << e.what() << "\n";
+      throw CLI::RuntimeError(1);
+    }
+  });
+}
+
+}  // namespace wec::cli
