@@ -153,10 +153,16 @@ def zhao(a):
     # t = 0 when the keel reaches z = 0: it starts at keel_z0
     t_contact = np.interp(a.keel_z0, -pos, t)  # keel z = keel_z0 + position reaches 0
     tm = (t - t_contact) * 1e3
-    data = np.genfromtxt(os.path.join(a.shared, "validation", "wedge_zhao1996_drop_30deg.csv"),
-                         delimiter=",", comments="#", names=True, dtype=None, encoding=None)
-    frc = data[data["kind"] == "force"]
-    vel = data[data["kind"] == "velocity"]
+    # the header line follows '#' comment lines (genfromtxt's names=True would read a comment)
+    with open(os.path.join(a.shared, "validation", "wedge_zhao1996_drop_30deg.csv")) as fh:
+        lines = [ln.strip() for ln in fh if ln.strip() and not ln.startswith("#")]
+    cols = lines[0].split(",")
+    rows = [dict(zip(cols, ln.split(","))) for ln in lines[1:]]
+    num = lambda v: float(v) if v != "" else np.nan
+    def table(kind):
+        r = [x for x in rows if x["kind"] == kind]
+        return np.rec.fromarrays([np.array([num(x[c]) for x in r]) for c in cols[1:5]], names=cols[1:5])
+    frc, vel = table("force"), table("velocity")
     f_sec = 0.2 * f
     for row in frc:
         if 0 < row["t_ms"] < 14.0:

@@ -22,10 +22,9 @@ namespace wt = wec::sph::wavetest;
 
 TEST(WaveTank2D, HeightPeriodAndReflectionAtTheGaugesBeforeTheFloat) {
   st::SingleThread one;
-  const double H = 0.25, T = 2.8, depth = 3.0, end = 17.0, t0 = 8.0;
-  auto d = wec::input::Dictionary::from_file(st::case_file("wave_tank_2d.toml"));
+  const double H = 0.25, T = 2.8, depth = 3.0, end = 20.0, t0 = 8.0;
+  auto d = wec::input::Dictionary::from_file(st::case_file("wave_tank_long_2d.toml"));
   d->set("domain.dp=0.1");
-  d->set("time.end=17.0");
   Scene scene = build_scene(*d);
   const auto s = st::run(scene, end, 0.01);
   for (const char* g : {"eta_p1", "eta_2", "eta_3", "eta_4"}) {
@@ -38,13 +37,14 @@ TEST(WaveTank2D, HeightPeriodAndReflectionAtTheGaugesBeforeTheFloat) {
       EXPECT_NEAR(w.periods[i] / T, 1.0, 0.01) << g << " wave " << i;
     }
   }
-  // two-gauge separation over a whole number of periods from t0
+  // two-gauge separation over the last 3 whole periods
   const double omega = 2.0 * M_PI / T, k = wec::waves::wavenumber(omega, depth, 9.81);
-  const int periods = static_cast<int>((end - t0) / T);
+  const int periods = 3;
+  const double t_r = end - periods * T;
   std::vector<double> t, e1, e2;
   const auto a = s.column("eta_2"), b = s.column("eta_4");
   for (std::size_t i = 0; i < s.time.size(); ++i)
-    if (s.time[i] >= t0 && s.time[i] < t0 + periods * T - 1e-9) {
+    if (s.time[i] >= t_r - 1e-9 && s.time[i] < end - 1e-9) {
       t.push_back(s.time[i]);
       e1.push_back(a[i]);
       e2.push_back(b[i]);
