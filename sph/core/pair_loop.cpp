@@ -44,7 +44,7 @@ struct Pair {
   double r[Dim];
   double v[Dim];
   double r2, fac, vr, inv_r2_eta2;
-  double rho_i, rho_j, c_i, c_j;
+  double rho_i, rho_j, inv_rho_j, c_i, c_j;
 };
 
 // ---- density diffusion policies (fluid-fluid pairs only) ----
@@ -68,7 +68,7 @@ struct Molteni2009 {
   // 2 delta h c0 (rho_j - rho_i) (r_ji . grad_i W)/(r^2 + eta^2) m_j/rho_j, r_ji.grad_i W = -r2 fac
   template <int Dim>
   double term(const Pair<Dim>& p) const {
-    return coeff * (p.rho_j - p.rho_i) * (-p.r2 * p.fac) * p.inv_r2_eta2 * mass / p.rho_j;
+    return coeff * (p.rho_j - p.rho_i) * (-p.r2 * p.fac) * p.inv_r2_eta2 * mass * p.inv_rho_j;
   }
 };
 
@@ -91,7 +91,8 @@ struct Fourtakas2019 {
     for (int d = 0; d < Dim; ++d) kr += k[d] * p.r[d];
     // hydrostatic rho_j - rho_i from the inverse Tait EOS
     const double rho_h = rho0 * tait_root_minus_one(kr);
-    return coeff * ((p.rho_j - p.rho_i) - rho_h) * (-p.r2 * p.fac) * p.inv_r2_eta2 * mass / p.rho_j;
+    return coeff * ((p.rho_j - p.rho_i) - rho_h) * (-p.r2 * p.fac) * p.inv_r2_eta2 * mass *
+           p.inv_rho_j;
   }
 };
 
@@ -125,7 +126,7 @@ struct LoShao2002 {
 };
 
 template <int Dim, class Diffusion, class Visc>
-void pair_loop(const CellList<Dim>& cells, const PairInput& in, const PairModel& model,
+void pair_loop(const NeighbourList& list, const PairInput& in, const PairModel& model,
                PairOutput& out) {
   const WendlandC2<Dim> kernel(in.h);
   const double support2 = kernel.support2();
@@ -134,6 +135,7 @@ void pair_loop(const CellList<Dim>& cells, const PairInput& in, const PairModel&
   const Diffusion diffusion(in, model);
   const Visc viscosity(in, model);
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(in.n);
+  const std::uint32_t* index = list.index.data();
 
 #pragma omp parallel for schedule(static) if (n > 256)
   for (std::ptrdiff_t si = 0; si < n; ++si) {
@@ -144,70 +146,56 @@ void pair_loop(const CellList<Dim>& cells, const PairInput& in, const PairModel&
     const double* xi = in.position + i * Dim;
     const double* vi = in.velocity + i * Dim;
     const double rho_i = in.density[i], p_i = in.pressure[i], c_i = in.sound_speed[i];
+    const double inv_rho_i = in.inv_density[i];
     double drho = 0.0, diff = 0.0, vmax = 0.0;
     double acc[Dim] = {};
     bool near_wall = false;
-    const auto& cell_i = cells.cell_of_sorted(i);
 
-    // a boundary particle with no fluid around has nothing to gather (most of a dry tank)
-    if (!fluid_i) {
-      bool wet = false;
-      cells.for_each_candidate_run(cell_i, [&](std::size_t b, std::size_t e) {
-        wet = wet || in.fluid_prefix[e] > in.fluid_prefix[b];
-      });
-      if (!wet) {
-        out.density_rate[i] = 0.0;
-        out.viscous_rate[i] = 0.0;
-        for (int d = 0; d < Dim; ++d) out.acceleration[i * Dim + d] = 0.0;
-        continue;
+    // the list holds the particles within the support plus a skin, boundary-boundary pairs
+    // excluded, in cell order (a fixed order: results do not depend on the thread count)
+    for (std::size_t k = list.begin[i], k_end = list.begin[i + 1]; k < k_end; ++k) {
+      const std::size_t j = index[k];
+      Pair<Dim> p;
+      const double* xj = in.position + j * Dim;
+      p.r2 = 0.0;
+      for (int d = 0; d < Dim; ++d) {
+        p.r[d] = xi[d] - xj[d];
+        p.r2 += p.r[d] * p.r[d];
+      }
+      if (p.r2 >= support2) continue;  // in the skin
+      const bool fluid_j = in.kind[j] == kFluid;
+      const double* vj = in.velocity + j * Dim;
+      p.vr = 0.0;
+      for (int d = 0; d < Dim; ++d) {
+        p.v[d] = vi[d] - vj[d];
+        p.vr += p.v[d] * p.r[d];
+      }
+      p.fac = kernel.grad_factor(std::sqrt(p.r2));
+      p.inv_r2_eta2 = 1.0 / (p.r2 + eta2);
+      p.rho_i = rho_i;
+      p.rho_j = in.density[j];
+      p.inv_rho_j = in.inv_density[j];
+      // continuity: m_j v_ij . grad_i W_ij
+      drho += m * p.vr * p.fac;
+      vmax = std::max(vmax, std::abs(in.h * p.vr * p.inv_r2_eta2));
+      if constexpr (Diffusion::enabled) {
+        if (fluid_i) {
+          if (fluid_j)
+            diff += diffusion.term(p);
+          else
+            near_wall = true;
+        }
+      }
+      if (force_i) {
+        // momentum: -m_j ((p_i + p_j)/(rho_i rho_j) + Pi_ij) grad_i W_ij
+        p.c_i = c_i;
+        p.c_j = in.sound_speed[j];
+        double scalar = (p_i + in.pressure[j]) * inv_rho_i * p.inv_rho_j;
+        viscosity.add(p, scalar, acc);
+        const double s = -m * scalar * p.fac;
+        for (int d = 0; d < Dim; ++d) acc[d] += s * p.r[d];
       }
     }
-
-    // accumulate pair terms over the candidate runs, in cell order
-    cells.for_each_candidate_run(cell_i, [&](std::size_t b, std::size_t e) {
-      for (std::size_t j = b; j < e; ++j) {
-        const bool fluid_j = in.kind[j] == kFluid;
-        if (!fluid_i && !fluid_j) continue;  // boundary particles interact with fluid only
-        Pair<Dim> p;
-        const double* xj = in.position + j * Dim;
-        p.r2 = 0.0;
-        for (int d = 0; d < Dim; ++d) {
-          p.r[d] = xi[d] - xj[d];
-          p.r2 += p.r[d] * p.r[d];
-        }
-        if (p.r2 >= support2 || j == i) continue;
-        const double* vj = in.velocity + j * Dim;
-        p.vr = 0.0;
-        for (int d = 0; d < Dim; ++d) {
-          p.v[d] = vi[d] - vj[d];
-          p.vr += p.v[d] * p.r[d];
-        }
-        p.fac = kernel.grad_factor(std::sqrt(p.r2));
-        p.inv_r2_eta2 = 1.0 / (p.r2 + eta2);
-        p.rho_i = rho_i;
-        p.rho_j = in.density[j];
-        // continuity: m_j v_ij . grad_i W_ij
-        drho += m * p.vr * p.fac;
-        vmax = std::max(vmax, std::abs(in.h * p.vr * p.inv_r2_eta2));
-        if constexpr (Diffusion::enabled) {
-          if (fluid_i) {
-            if (fluid_j)
-              diff += diffusion.term(p);
-            else
-              near_wall = true;
-          }
-        }
-        if (force_i) {
-          // momentum: -m_j ((p_i + p_j)/(rho_i rho_j) + Pi_ij) grad_i W_ij
-          p.c_i = c_i;
-          p.c_j = in.sound_speed[j];
-          double scalar = (p_i + in.pressure[j]) / (rho_i * p.rho_j);
-          viscosity.add(p, scalar, acc);
-          const double s = -m * scalar * p.fac;
-          for (int d = 0; d < Dim; ++d) acc[d] += s * p.r[d];
-        }
-      }
-    });
 
     if constexpr (Diffusion::drop_near_walls) {
       if (near_wall) diff = 0.0;

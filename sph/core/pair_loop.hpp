@@ -7,7 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "sph/core/cell_list.hpp"
+#include "sph/core/neighbour_list.hpp"
 #include "sph/core/pair_models.hpp"
 
 namespace wec::sph {
@@ -19,12 +19,10 @@ struct PairInput {
   const double* velocity = nullptr;  // n*Dim
   const double* density = nullptr;
   const double* pressure = nullptr;
+  const double* inv_density = nullptr;  // 1 / density, so the pair terms need no division by rho
   const double* sound_speed = nullptr;
   const int* kind = nullptr;  // ParticleKind
-  // fluid_prefix[k]: fluid particles among sorted [0, k) (n + 1 entries); lets a boundary
-  // particle with no fluid in its cells skip its candidates entirely
-  const std::uint32_t* fluid_prefix = nullptr;
-  double mass = 0.0;  // every particle has the same mass
+  double mass = 0.0;          // every particle has the same mass
   double h = 0.0;
   double c0 = 0.0;
   double rho0 = 0.0;
@@ -40,7 +38,7 @@ struct PairOutput {
 };
 
 template <int Dim>
-using PairLoopFunction = void (*)(const CellList<Dim>&, const PairInput&, const PairModel&,
+using PairLoopFunction = void (*)(const NeighbourList&, const PairInput&, const PairModel&,
                                   PairOutput&);
 
 // The compiled pair loop for this model combination (chosen once, when a simulation is built).

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "sph/core/neighbour_list.hpp"
 #include "sph/core/parallel.hpp"
 
 namespace wec::sph {
@@ -68,8 +69,8 @@ Simulation::Simulation(SolverSettings settings, Particles particles, std::vector
   for (std::size_t i = 0; i < p_.size(); ++i)
     if (p_.is_fluid(i)) ++fluid_count_;
 
-  // the cell grid: cells of the kernel support 2h
-  const double cell = 2.0 * settings_.h;
+  // the cell grid: cells of the neighbour-list radius (kernel support 2h plus the skin)
+  const double cell = 2.0 * settings_.h + skin();
   if (dim == 2) {
     cells2_ = CellList<2>(head<2>(settings_.grid_lower), head<2>(settings_.grid_upper), cell);
     loop2_ = select_pair_loop<2>(settings_.model);
@@ -137,6 +138,14 @@ void Simulation::sort_by_cell(bool with_saved_state) {
     permute(velocity_n_, order_, Dim, scratch_real_);
     permute(density_n_, order_, 1, scratch_real_);
   }
+  // the neighbour list on the sorted positions
+  const std::size_t n = p_.size();
+  fluid_prefix_.resize(n + 1);
+  fluid_prefix_[0] = 0;
+  for (std::size_t k = 0; k < n; ++k)
+    fluid_prefix_[k + 1] = fluid_prefix_[k] + (p_.kind[k] == static_cast<int>(ParticleKind::fluid));
+  build_neighbour_list<Dim>(cells, p_.position.data(), p_.kind.data(), fluid_prefix_.data(), n,
+                            2.0 * settings_.h + skin(), neighbours_);
 }
 
 template <int Dim>
@@ -144,6 +153,7 @@ void Simulation::compute_rates() {
   const std::size_t n = p_.size();
   pressure_.resize(n);
   sound_.resize(n);
+  inv_density_.resize(n);
   density_rate_.resize(n);
   acceleration_.resize(n * Dim);
   viscous_rate_.resize(n);
@@ -153,18 +163,15 @@ void Simulation::compute_rates() {
   for (std::ptrdiff_t i = 0; i < sn; ++i) {
     pressure_[i] = eos.pressure(p_.density[i]);
     sound_[i] = eos.sound_speed(p_.density[i]);
+    inv_density_[i] = 1.0 / p_.density[i];
   }
-  fluid_prefix_.resize(n + 1);
-  fluid_prefix_[0] = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    fluid_prefix_[i + 1] = fluid_prefix_[i] + (p_.kind[i] == static_cast<int>(ParticleKind::fluid));
   PairInput in;
   in.n = n;
-  in.fluid_prefix = fluid_prefix_.data();
   in.position = p_.position.data();
   in.velocity = p_.velocity.data();
   in.density = p_.density.data();
   in.pressure = pressure_.data();
+  in.inv_density = inv_density_.data();
   in.sound_speed = sound_.data();
   in.kind = p_.kind.data();
   in.mass = settings_.mass();
@@ -176,9 +183,9 @@ void Simulation::compute_rates() {
   in.gravity = settings_.gravity;
   PairOutput out{density_rate_.data(), acceleration_.data(), viscous_rate_.data()};
   if constexpr (Dim == 2)
-    loop2_(cells2_, in, settings_.model, out);
+    loop2_(neighbours_, in, settings_.model, out);
   else
-    loop3_(cells3_, in, settings_.model, out);
+    loop3_(neighbours_, in, settings_.model, out);
 }
 
 template <int Dim>
@@ -283,8 +290,22 @@ void Simulation::step_impl() {
   move_bodies<Dim>(Stage::predictor, dt);
   for (auto& e : effects_) e->after_update(Stage::predictor, time_, dt, p_);
 
-  // corrector: re-sort into cells, rates at t_n + dt/2, full step from t_n
-  sort_by_cell<Dim>(true);
+  // corrector: rates at t_n + dt/2 (the step's neighbour list still holds every pair within 2h
+  // unless some particle moved half a skin; then re-sort and rebuild), full step from t_n
+  double moved2 = 0.0;
+#pragma omp parallel for schedule(static) if (n > kParallelMin) reduction(max : moved2)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    double r2 = 0.0;
+    for (int d = 0; d < Dim; ++d) {
+      const double dx = p_.position[i * Dim + d] - position_n_[i * Dim + d];
+      r2 += dx * dx;
+    }
+    moved2 = std::max(moved2, r2);
+  }
+  if (!(4.0 * moved2 < skin() * skin())) {
+    sort_by_cell<Dim>(true);
+    ++list_rebuilds_;
+  }
   compute_rates<Dim>();
   bool finite = true;
 #pragma omp parallel for schedule(static) if (n > kParallelMin) reduction(&& : finite)

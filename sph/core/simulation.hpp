@@ -12,6 +12,7 @@
 
 #include "sph/bodies/body_motion.hpp"
 #include "sph/core/cell_list.hpp"
+#include "sph/core/neighbour_list.hpp"
 #include "sph/core/pair_loop.hpp"
 #include "sph/core/particle_effect.hpp"
 #include "sph/core/particles.hpp"
@@ -101,13 +102,18 @@ class Simulation {
   long long step_ = 0;
   bool any_body_needs_load_ = false;
 
+  // Skin of the neighbour list: two particles can approach by 2 max|x - x_n| within a step.
+  double skin() const { return 0.1 * settings_.h; }
+
   CellList<2> cells2_;
   CellList<3> cells3_;
+  NeighbourList neighbours_;
+  long long list_rebuilds_ = 0;  // corrector rebuilds (a particle moved half a skin in a step)
   PairLoopFunction<2> loop2_ = nullptr;
   PairLoopFunction<3> loop3_ = nullptr;
 
   // work arrays (cell-sorted like p_)
-  std::vector<double> pressure_, sound_, density_rate_, acceleration_, viscous_rate_;
+  std::vector<double> pressure_, sound_, inv_density_, density_rate_, acceleration_, viscous_rate_;
   std::vector<double> position_n_, velocity_n_, density_n_;  // state at t_n during a step
   std::vector<double> reference_position_;  // by id, dim per particle: body particles at t = 0
   std::vector<std::uint32_t> fluid_prefix_;

@@ -30,8 +30,8 @@ struct TaitEos {
 
 // (1 + x)^(1/gamma) - 1: the relative density change for a pressure change x B, which the
 // Fourtakas et al. (2019) density diffusion needs for every fluid pair. In tank scenes
-// |x| = rho0 g |z_ij| / B < 1e-2 (c0 >= 10 sqrt(g H), |z_ij| < 2h), where a 7-term binomial
-// series is exact to round-off; std::pow there took a third of the 2D dam break's run time.
+// |x| = rho0 g |z_ij| / B < 1e-2 (c0 >= 10 sqrt(g H), |z_ij| < 2h), where a 5-term binomial
+// series is exact to 1e-11 relative; std::pow there took a third of the 2D dam break's run time.
 class TaitRootMinusOne {
  public:
   explicit TaitRootMinusOne(double gamma) : a_(1.0 / gamma) {
@@ -50,7 +50,7 @@ class TaitRootMinusOne {
   static constexpr double kSeriesLimit = 1e-2;
 
  private:
-  static constexpr int kTerms = 7;
+  static constexpr int kTerms = 5;
   double a_;
   double coeff_[kTerms];
 };

@@ -1,0 +1,31 @@
+#pragma once
+// Verlet neighbour list: for every particle, the particles within `radius` (the kernel support
+// plus a skin) that it interacts with, in the cell list's fixed order. Built once per step from
+// the cell list and used by both force evaluations of the step, so each evaluation visits about
+// 1.2 candidates per pair in the support instead of 2.9 (2D) or 6.4 (3D) for the 3^dim cells.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "sph/core/cell_list.hpp"
+
+namespace wec::sph {
+
+struct NeighbourList {
+  std::vector<std::size_t> begin;  // n + 1 offsets into index
+  std::vector<std::uint32_t> index;
+  double radius = 0.0;
+  std::size_t size() const { return begin.empty() ? 0 : begin.size() - 1; }
+};
+
+// The list of sorted particles i != j with |x_i - x_j| < radius and at least one of them of kind
+// `fluid` (boundary particles interact with fluid only). The cell list must have been built on
+// the same positions with cells at least `radius` wide. fluid_prefix[k] counts the fluid
+// particles among sorted [0, k) (n + 1 entries): a boundary particle with no fluid in its cells
+// (most of a dry tank) skips its candidates. Deterministic for any thread count.
+template <int Dim>
+void build_neighbour_list(const CellList<Dim>& cells, const double* position, const int* kind,
+                          const std::uint32_t* fluid_prefix, std::size_t n, double radius,
+                          NeighbourList& list);
+
+}  // namespace wec::sph
