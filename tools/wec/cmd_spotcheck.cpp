@@ -252,6 +252,10 @@ int spotcheck(const SpotcheckOptions& o) {
              "# wec spotcheck result (see spotcheck.json)\ndevice = {}\nfidelity = \"{}\"\n",
              Json::quote(fs::absolute(o.device_file).string()), fid.name())
       << fmt::format("H = {:.10g}\nT = {:.10g}\nC_opt = {:.10g}\n", o.H, o.T, opt.C_opt);
+    t << "device_set = [";
+    for (std::size_t i = 0; i < o.device_sets.size(); ++i)
+      t << (i ? ", " : "") << Json::quote(o.device_sets[i]);
+    t << "]\n";
     for (const auto& p : points)
       t << fmt::format(
           "[[points]]\nfactor = {:.10g}\nC = {:.10g}\nP_rom = {:.10g}\nP_sph = {:.10g}\n"

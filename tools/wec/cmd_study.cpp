@@ -52,7 +52,7 @@ struct StudyOptions {
   std::vector<std::string> decay_sets, wave_sets, spotchecks;
   double decay_end = 5.0, wave_end = 12.0, H = 0.1, T = 2.0;
   std::string gauge = "eta_5", paddle = "paddle", body = "float";
-  int periods = 3, threads = 1;
+  int periods = 3, threads = 1, decay_extrema = 3;
   std::string out = "out/accuracy", runs, doc;
   bool no_run = false, skip_sph = false;
 };
@@ -77,6 +77,24 @@ double theory_period(const rom::Device& d, const calibration::BodyModel& b) {
   for (int i = 0; i < 50; ++i)
     w = std::sqrt(eq.stiffness / (b.inertia + interp(d.hydro.omega, d.hydro.added_inertia, w)));
   return 2 * std::numbers::pi / w;
+}
+
+// Times of the first n (at most) local extrema of y after the first sample. Throws when fewer
+// than two.
+std::vector<double> extrema_times(const std::vector<double>& t, const std::vector<double>& y,
+                                  int n) {
+  std::vector<double> out;
+  for (std::size_t i = 1; i + 1 < y.size() && static_cast<int>(out.size()) < n; ++i)
+    if ((y[i] - y[i - 1]) * (y[i + 1] - y[i]) < 0) {
+      // parabola through the three samples: the extremum's time
+      const double a = y[i - 1] - 2 * y[i] + y[i + 1];
+      const double h = t[i + 1] - t[i];
+      out.push_back(a != 0 ? t[i] + 0.5 * h * (y[i - 1] - y[i + 1]) / a : t[i]);
+    }
+  if (out.size() < 2)
+    throw calibration::CalibrationError(
+        fmt::format("free decay: {} extrema found, 2 needed (record too short)", out.size()));
+  return out;
 }
 
 struct Level {
@@ -121,7 +139,10 @@ std::vector<FidelityRow> fidelity_study(const std::string& file) {
   const auto* pts = t["points"].as_array();
   if (device_file.empty() || !(H > 0) || !(T > 0) || !pts)
     throw input::InputError(file + ": not a `wec spotcheck` spotcheck.toml");
-  const rom::Device device = rom::read_device_file(device_file);
+  std::vector<std::string> device_sets;
+  if (const auto* a = t["device_set"].as_array())
+    for (const auto& v : *a) device_sets.push_back(v.value_or(std::string()));
+  const rom::Device device = rom::read_device_file(device_file, device_sets);
   std::vector<FidelityRow> rows;
   for (const char* level : {"linear", "nonlinear-hydrostatics", "+radiation-memory",
                             "+radiation-memory+nonlinear-froude-krylov"}) {
@@ -163,7 +184,8 @@ std::string command_line(const StudyOptions& o) {
     for (double d : o.dps) dps += (dps.empty() ? "" : ",") + fmt::format("{:g}", d);
     c += fmt::format(" --decay-scene {} --wave-scene {} --dp {} --decay-end {:g} --wave-end {:g}",
                      q(o.decay_scene), q(o.wave_scene), dps, o.decay_end, o.wave_end);
-    c += fmt::format(" --H {:g} --T {:g} --gauge {} --periods {}", o.H, o.T, o.gauge, o.periods);
+    c += fmt::format(" --H {:g} --T {:g} --gauge {} --periods {} --decay-extrema {}", o.H, o.T,
+                     o.gauge, o.periods, o.decay_extrema);
     for (const auto& s : o.decay_sets) c += " --decay-set " + q(s);
     for (const auto& s : o.wave_sets) c += " --wave-set " + q(s);
   } else {
@@ -205,13 +227,24 @@ int study_accuracy(const StudyOptions& o) {
       calibration::FreeDecayOptions fo;
       fo.simulator = body.decay_simulator;
       const std::vector<calibration::DecayRecord> one{d};
-      const auto fit = calibration::fit_free_decay(
-          one, calibration::PitchDecayModel{body.inertia, body.hydrostatic_moment}, fo);
-      l.value = fit.natural_period;
-      l.residual = fit.residual.front();
+      // the damped period from the first extrema after release (robust to an SPH equilibrium
+      // that differs from the ROM's, which a whole-trajectory fit about the ROM's θ_eq is not)
+      const auto ex = extrema_times(d.time, d.theta, o.decay_extrema);
+      l.value = 2 * (ex.back() - ex.front()) / static_cast<double>(ex.size() - 1);
+      l.residual = std::nan("");
+      try {
+        const auto fit = calibration::fit_free_decay(
+            one, calibration::PitchDecayModel{body.inertia, body.hydrostatic_moment}, fo);
+        l.residual = fit.residual.front();
+        fmt::print(
+            "  decay dp {:g} m: whole-trajectory fit natural period {:.4f} s, residual "
+            "{:.3g}\n",
+            dp, fit.natural_period, l.residual);
+      } catch (const calibration::CalibrationError& err) {
+        fmt::print("  decay dp {:g} m: no whole-trajectory fit ({})\n", dp, err.what());
+      }
       decay.push_back(l);
-      fmt::print("  decay dp {:g} m: natural period {:.4f} s (residual {:.3g})\n", dp, l.value,
-                 l.residual);
+      fmt::print("  decay dp {:g} m: damped period {:.4f} s\n", dp, l.value);
     }
     for (double dp : dps) {
       std::vector<std::string> e = o.wave_sets;
@@ -246,12 +279,12 @@ int study_accuracy(const StudyOptions& o) {
                                       ls[n - 2].value, ls[n - 3].value);
       md << "| dp (m) | " << what << " (" << unit << ") | error vs finest | error vs "
          << theory_name
-         << " | fit residual | wall time (s) | particle-steps/s |\n|---|---|---|---|---|---|---|\n";
+         << " | residual | wall time (s) | particle-steps/s |\n|---|---|---|---|---|---|---|\n";
       for (const auto& l : ls) {
         const double ef = (l.value - finest) / finest, et = (l.value - theory) / theory;
-        md << fmt::format("| {:g} | {:.4f} | {:+.2f}% | {:+.2f}% | {:.3g} | {} | {} |\n", l.dp,
-                          l.value, 100 * ef, 100 * et, l.residual, fmt_or_dash(l.wall, "{:.0f}"),
-                          fmt_or_dash(l.rate, "{:.3g}"));
+        md << fmt::format("| {:g} | {:.4f} | {:+.2f}% | {:+.2f}% | {} | {} | {} |\n", l.dp, l.value,
+                          100 * ef, 100 * et, fmt_or_dash(l.residual, "{:.3g}"),
+                          fmt_or_dash(l.wall, "{:.0f}"), fmt_or_dash(l.rate, "{:.3g}"));
         csv << fmt::format("{},{},{:.8g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n", what, l.dp, l.value,
                            ef, et, l.wall, l.rate, l.residual);
       }
@@ -261,11 +294,14 @@ int study_accuracy(const StudyOptions& o) {
     };
     md << "## (a) SPH resolution\n\n### Free-decay natural period\n\n"
        << fmt::format(
-              "Scene `{}` with the edits `{}`, released as in the file; natural period "
-              "2π sqrt((I + I_a)/K) from the whole-trajectory fit (docs/CALIBRATION.md). Theory: "
-              "the device file `{}`, {:.4f} s.\n\n",
-              o.decay_scene, fmt::format("time.end={:g}", o.decay_end), o.device, T_theory);
-    table("natural period", decay, T_theory, "s", "linear theory");
+              "Scene `{}`, released as in the file; damped period = 2 × the mean spacing of the "
+              "first {} (at most) extrema of θ after release. Theory: the linear natural period of "
+              "the "
+              "device file `{}`, 2π sqrt((I + I_a)/K) = {:.4f} s (undamped). The fit residual "
+              "column is that of the whole-trajectory fit about the ROM's equilibrium (– when "
+              "no fit could be made).\n\n",
+              o.decay_scene, o.decay_extrema, o.device, T_theory);
+    table("damped period", decay, T_theory, "s", "linear theory");
     md << "### Wave height at the float position\n\n"
        << fmt::format(
               "Scene `{}` (no float), paddle H = {:g} m, T = {:g} s, {:g} s; height = 2 × the "
@@ -353,6 +389,8 @@ void register_study_commands(CLI::App& app) {
   c->add_option("--H", o->H, "wave height, m")->capture_default_str();
   c->add_option("--T", o->T, "wave period, s")->capture_default_str();
   c->add_option("--gauge", o->gauge, "wave gauge at the float position")->capture_default_str();
+  c->add_option("--decay-extrema", o->decay_extrema, "extrema of θ used for the damped period")
+      ->capture_default_str();
   c->add_option("--periods", o->periods, "periods analysed at the end of each wave run")
       ->capture_default_str();
   c->add_option("--spotcheck", o->spotchecks,

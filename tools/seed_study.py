@@ -1,0 +1,167 @@
+#!/usr/bin/python3
+"""The seed paper's power study (Zheng et al., issue 5 item 5) with a ROM device file.
+
+Usage: /usr/bin/python3 tools/seed_study.py [--device FILE] [--wec build/tools/wec]
+           [--table pc|pt|scale|all] [--out docs/RESULTS_tables.md]
+Every table comes from `wec sweep` runs made by this script (their command lines are printed in
+the output above each table). Waves past Miche's breaking limit H/L > 0.142 tanh(kh) are run with
+--allow-breaking but FLAGGED and left out of the peaks and fits.
+"""
+import argparse
+import csv
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+
+def wavenumber(omega, depth, g=9.81):
+    k = omega * omega / g
+    for _ in range(100):
+        k = omega * omega / (g * math.tanh(k * depth))
+    return k
+
+
+def breaking(H, T, depth):
+    k = wavenumber(2 * math.pi / T, depth)
+    return H > 0.142 * (2 * math.pi / k) * math.tanh(k * depth)
+
+
+def sweep(wec, device, args, tmp):
+    out = tempfile.mkdtemp(dir=tmp)
+    cmd = [wec, "sweep", device, "--allow-breaking", "-q", "--out", out] + args
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+    with open(os.path.join(out, "sweep.csv")) as f:
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
+    return " ".join(["wec", "sweep", device] + args), rows
+
+
+def table_pc(wec, device, tmp):
+    cmd, rows = sweep(wec, device, ["--over", "C", "--from", "2000", "--to", "80000", "--n", "17",
+                                    "--log", "--H", "0.25", "--T", "2.8"], tmp)
+    best = max(rows, key=lambda r: float(r["P"]))
+    s = ["### P against C (D = 1 m, H = 0.25 m, T = 2.8 s)", "", f"`{cmd}`", "",
+         "| C (N·s/m) | P (W) | CWR |", "|---|---|---|"]
+    for r in rows:
+        mark = " **peak**" if r is best else ""
+        s.append(f"| {float(r['C']):.4g} | {float(r['P']):.2f}{mark} | {float(r['cwr_deep']):.3f} |")
+    s += ["", f"Peak of the sweep at C = {float(best['C']):.3g} N·s/m, P = {float(best['P']):.1f} W "
+          "(paper: peak near C = 2.0e4 N·s/m)."]
+    return "\n".join(s)
+
+
+def table_pt(wec, device, tmp, depth):
+    Ts = [1.0, 1.5, 2.0, 2.4, 2.8, 3.2, 3.6, 4.0, 5.0, 6.0]
+    s = ["### P and CWR against T (D = 1 m)", ""]
+    for H in (0.25, 2.0):
+        s += [f"H = {H} m:", "", "| T (s) | " + " | ".join(
+            f"P, C = {c:g}e4 (W) | CWR" for c in (1, 2, 6)) + " |",
+            "|---|" + "---|---|" * 3]
+        cols, cmds = [], []
+        for c in (1e4, 2e4, 6e4):
+            cmd, rows = sweep(wec, device, ["--over", "T", "--values", ",".join(map(str, Ts)),
+                                            "--H", str(H), "--C", str(c)], tmp)
+            cols.append(rows)
+            cmds.append(cmd)
+        for i, T in enumerate(Ts):
+            brk = breaking(H, T, depth)
+            cells = []
+            for rows in cols:
+                r = rows[i]
+                if brk:
+                    cells += ["BREAKING", "–"]
+                else:
+                    cells += [f"{float(r['P']):.4g}", f"{float(r['cwr_deep']):.3f}"]
+            s.append(f"| {T:g} | " + " | ".join(cells) + " |")
+        s += ["", "Commands: " + "; ".join(f"`{c}`" for c in cmds), ""]
+        for ci, c in enumerate((1, 2, 6)):
+            ok = [(Ts[i], float(r["P"])) for i, r in enumerate(cols[ci]) if not breaking(H, Ts[i], depth)]
+            if ok:
+                T_pk, P_pk = max(ok, key=lambda x: x[1])
+                s.append(f"- H = {H}, C = {c}e4: power peak at T = {T_pk:g} s ({P_pk:.4g} W)")
+        s.append("")
+    s.append("Paper: for C = 2e4 N·s/m the power peak is at T = 2.8 s; the peak period grows with C; "
+             "P(H = 2.0)/P(H = 0.25) about 24 at the same T and C (linear theory: 64).")
+    return "\n".join(s)
+
+
+def table_scale(wec, device, tmp, depth):
+    grids = {1: [1.5, 2.0, 2.4, 2.8, 3.2, 3.6, 4.0, 5.0, 6.0, 7.0, 8.0],
+             5: [4, 5, 6, 7, 8, 9, 10, 12], 10: [6, 7, 8, 9, 10, 11, 12, 13, 15, 17, 19]}
+    s = ["### Scale study: optimal damping at each T, H = 2 m (depth 3 D)", "",
+         "| D (m) | T (s) | C_opt (N·s/m) | P (W) | CWR | note |", "|---|---|---|---|---|---|"]
+    opt = []
+    cmds = []
+    for D, Ts in grids.items():
+        best = None
+        valid = []
+        for T in Ts:
+            cmd, rows = sweep(wec, device, ["--over", "D", "--values", str(D), "--H", "2.0",
+                                            "--T", str(T)], tmp)
+            cmds.append(cmd)
+            r = rows[0]
+            brk = breaking(2.0, T, depth * D)
+            nan = not math.isfinite(float(r["P"]))
+            note = "BREAKING, not used" if brk else ("no result (outside the ω table)" if nan else "")
+            s.append(f"| {D} | {T:g} | {float(r['C']):.4g} | {float(r['P']):.4g} | "
+                     f"{float(r['cwr_deep']):.3f} | {note} |")
+            if not brk and not nan:
+                valid.append(T)
+            if not brk and not nan and (best is None or float(r["P"]) > best[2]):
+                best = (T, float(r["C"]), float(r["P"]))
+        edge = best[0] in (valid[0], valid[-1])
+        opt.append((D, *best, edge))
+    s += ["", "Commands: `" + cmds[0] + "` and the same for every (D, T) above.", "",
+          "| D (m) | T_o (s) | C_o (N·s/m) | P_o (W) |", "|---|---|---|---|"]
+    for D, T, C, P, edge in opt:
+        s.append(f"| {D} | {T:g}{' (AT THE GRID EDGE: the peak may lie beyond)' if edge else ''} "
+                 f"| {C:.4g} | {P:.4g} |")
+
+    def fit(ys):
+        xs = [math.log(o[0]) for o in opt]
+        ly = [math.log(y) for y in ys]
+        n = len(xs)
+        mx, my = sum(xs) / n, sum(ly) / n
+        b = sum((x - mx) * (y - my) for x, y in zip(xs, ly)) / sum((x - mx) ** 2 for x in xs)
+        return math.exp(my - b * mx), b
+
+    aP, bP = fit([o[3] for o in opt])
+    aT, bT = fit([o[1] for o in opt])
+    aC, bC = fit([o[2] for o in opt])
+    s += ["", "Power-law fits (least squares in log-log over D = 1, 5, 10; T_o on the grid above):", "",
+          "| quantity | fit | paper |", "|---|---|---|",
+          f"| P_o | {aP:.3g} D^{bP:.2f} | 1.58e3 D^2.4 |",
+          f"| T_o | {aT:.3g} D^{bT:.2f} | 2.51 D^0.7 |",
+          f"| C_o | {aC:.3g} D^{bC:.2f} | 1.58e4 D^3.3 |"]
+    return "\n".join(s)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--device", default="cases/wavestar_1to10.linear-theory.toml")
+    ap.add_argument("--wec", default="build/tools/wec")
+    ap.add_argument("--table", default="all", choices=["pc", "pt", "scale", "all"])
+    ap.add_argument("--depth", type=float, default=3.0, help="water depth of the device file, m")
+    ap.add_argument("--out", help="write the markdown here (default: stdout)")
+    a = ap.parse_args(argv)
+    with tempfile.TemporaryDirectory() as tmp:
+        parts = [f"Device file: `{a.device}`. Regenerate: "
+                 f"`/usr/bin/python3 tools/seed_study.py --device {a.device} --table {a.table}`", ""]
+        if a.table in ("pc", "all"):
+            parts.append(table_pc(a.wec, a.device, tmp))
+        if a.table in ("pt", "all"):
+            parts.append(table_pt(a.wec, a.device, tmp, a.depth))
+        if a.table in ("scale", "all"):
+            parts.append(table_scale(a.wec, a.device, tmp, a.depth))
+    text = "\n\n".join(parts) + "\n"
+    if a.out:
+        with open(a.out, "w") as f:
+            f.write(text)
+    else:
+        sys.stdout.write(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
