@@ -130,6 +130,9 @@ def decay(a):
         print(f"{run}: damped-sinusoid fit over t in [{t[m][0]:.2f}, {t[m][-1]:.2f}] s: period {td:.3f} s, "
               f"zeta {zeta:.3f}, equilibrium {eq:.4f} rad ({np.degrees(eq):.2f} deg), rms residual {r:.2e} rad; "
               f"zero-crossing half-cycle periods {np.round(half, 3).tolist()}")
+        if a.equilibrium is not None:  # drift check about a given equilibrium (still water)
+            print(f"{run}: theta initial {th[0]:.4f} rad, max |theta - {a.equilibrium}| after 1 s "
+                  f"{np.abs(th[t > 1] - a.equilibrium).max():.4f} rad")
         curves.append((run, t, th))
     if a.out:
         import matplotlib
@@ -208,6 +211,7 @@ def main():
     d.add_argument("--t0", type=float, default=None, help="fit from (s; default: after t = 0)")
     d.add_argument("--t1", type=float, default=None, help="fit up to (s)")
     d.add_argument("--label", nargs="+", default=None, help="legend labels, one per run")
+    d.add_argument("--equilibrium", type=float, default=None, help="also print the drift about it")
     d.add_argument("--out")
     z = sub.add_parser("zhao")
     z.add_argument("run")
