@@ -183,9 +183,17 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const std::vector<Obtai
   std::vector<std::string> decay_lines;
   for (std::size_t i = 0; i < decays.size(); ++i)
     decay_lines.push_back(fmt::format("{} residual {:.3g}", decays[i].name, res.decay.residual[i]));
+  p["equilibrium_offset"] = fmt::format(
+      "SPH free decay fit: the SPH float oscillates about θ_eq + Δ with Δ = {:.6g} rad "
+      "(θ_eq = {:.6g} rad from the ROM's hydrostatics; as a constant moment M_0 = K Δ = {:.6g} "
+      "N·m, K = {:.6g} N·m/rad). A particle-model artefact (the DBC gap, docs/CALIBRATION.md), "
+      "fitted so as not to bias the damping, and not carried into the ROM",
+      res.decay.equilibrium_offset, res.decay.equilibrium_angle, res.decay.static_moment,
+      res.decay.stiffness);
   p["quadratic_damping"] = fmt::format(
-      "SPH free decay, whole-trajectory least squares ({}) of (I + I_a) θ'' = M_hs(θ) − B θ' − "
-      "B_q θ'|θ'| with the ROM's hydrostatics: B_q = {:.6g}, and at the natural frequency "
+      "SPH free decay, whole-trajectory least squares ({}) of (I + I_a) ψ'' = M_hs(ψ) − B ψ' − "
+      "B_q ψ'|ψ'|, θ = Δ + ψ, with the ROM's hydrostatics: B_q = {:.6g}, and at the natural "
+      "frequency "
       "I_a = {:.6g} kg·m², B = {:.6g} N·m·s/rad, natural period {:.4f} s, damping ratio {:.4f}; "
       "runs: {}",
       res.decay.algorithm, res.decay.parameters.quadratic_damping,
@@ -228,9 +236,11 @@ std::string calibration_summary(const CalibrationResult& r) {
   const auto& d = r.decay;
   s << fmt::format(
       "free decay ({} runs): natural period {:.4f} s, I_a(ω_n) {:.5g} kg·m², "
-      "B(ω_n) {:.5g} N·m·s/rad, B_q {:.5g} N·m·s²/rad², ζ {:.4f}, {} evaluations\n",
+      "B(ω_n) {:.5g} N·m·s/rad, B_q {:.5g} N·m·s²/rad², ζ {:.4f}, {} evaluations\n"
+      "  equilibrium offset Δ {:.5g} rad about θ_eq {:.5g} rad (M_0 = K Δ = {:.5g} N·m)\n",
       r.decay_runs.size(), d.natural_period, d.parameters.added_inertia,
-      d.parameters.linear_damping, d.parameters.quadratic_damping, d.damping_ratio, d.evaluations);
+      d.parameters.linear_damping, d.parameters.quadratic_damping, d.damping_ratio, d.evaluations,
+      d.equilibrium_offset, d.equilibrium_angle, d.static_moment);
   for (std::size_t i = 0; i < r.decay_runs.size(); ++i)
     s << fmt::format("  {:<24} residual {:.3g}\n", r.decay_runs[i], d.residual[i]);
   s << "forced oscillation:\n";

@@ -104,6 +104,36 @@ DecayEstimate estimate_decay(const DecayRecord& r, double theta_eq) {
   return e;
 }
 
+// Where a record oscillates about, without the model: the midrange of its second half, refined
+// from the extremes of the completed half-cycles about it (the last three, weighted 1:2:1, which
+// cancels the decay to first order). The fit adjusts it further.
+double estimate_center(const DecayRecord& r) {
+  const std::size_t half = r.theta.size() / 2;
+  const auto [lo, hi] =
+      std::minmax_element(r.theta.begin() + static_cast<std::ptrdiff_t>(half), r.theta.end());
+  const double c0 = 0.5 * (*lo + *hi);
+  double amplitude = 0.0;
+  for (double th : r.theta) amplitude = std::max(amplitude, std::abs(th - c0));
+  const double band = 0.05 * amplitude;
+  std::vector<double> extremes;  // θ at the largest |θ − c0| of each completed half-cycle
+  int side = 0;
+  double extreme = r.theta.front();
+  for (double th : r.theta) {
+    const double psi = th - c0;
+    const int s = psi > band ? 1 : (psi < -band ? -1 : 0);
+    if (s != 0 && s != side) {
+      if (side != 0) extremes.push_back(extreme);
+      side = s;
+      extreme = th;
+    }
+    if (std::abs(th - c0) > std::abs(extreme - c0)) extreme = th;
+  }
+  const std::size_t n = extremes.size();
+  if (n >= 3) return 0.25 * (extremes[n - 3] + 2.0 * extremes[n - 2] + extremes[n - 1]);
+  if (n == 2) return 0.5 * (extremes[0] + extremes[1]);
+  return c0;
+}
+
 struct Problem {
   std::span<const DecayRecord> records;
   std::vector<std::size_t> used;  // samples per record entering the objective
@@ -130,14 +160,21 @@ std::vector<double> physical(const Problem& p, const double* x) {
 }
 
 // Index of record r's initial angle in the parameter vector (velocity follows it).
+std::size_t offset_index(const Problem& p) {
+  return p.options->fit_quadratic ? 3 : 2;
+}
 std::size_t state_index(const Problem& p, std::size_t r) {
-  return (p.options->fit_quadratic ? 3 : 2) + 2 * r;
+  return offset_index(p) + (p.options->fit_equilibrium_offset ? 1 : 0) + 2 * r;
+}
+double offset_of(const Problem& p, const std::vector<double>& phys) {
+  return p.options->fit_equilibrium_offset ? phys[offset_index(p)] : 0.0;
 }
 
 // Sum of squared, amplitude-normalised misfits over the records.
 double misfit(const Problem& p, const std::vector<double>& phys,
               std::vector<double>* per_record = nullptr) {
   const PitchDecayParameters q = parameters_of(p, phys);
+  const double delta = offset_of(p, phys);
   double total = 0.0;
   for (std::size_t r = 0; r < p.records.size(); ++r) {
     const auto& rec = p.records[r];
@@ -149,12 +186,13 @@ double misfit(const Problem& p, const std::vector<double>& phys,
     }
     std::vector<double> model;
     try {
-      model = (*p.simulate)(q, th0, w0, std::span(rec.time.data(), n));
+      model = (*p.simulate)(q, th0 - delta, w0, std::span(rec.time.data(), n));
     } catch (const CalibrationError&) {
       return std::numeric_limits<double>::max() / 4;  // unphysical corner: steer away
     }
     double ss = 0.0;
-    for (std::size_t i = 0; i < n; ++i) ss += (model[i] - rec.theta[i]) * (model[i] - rec.theta[i]);
+    for (std::size_t i = 0; i < n; ++i)
+      ss += (model[i] + delta - rec.theta[i]) * (model[i] + delta - rec.theta[i]);
     if (per_record) per_record->push_back(ss / static_cast<double>(n));
     total += p.weight[r] * ss * static_cast<double>(rec.time.size()) / static_cast<double>(n);
   }
@@ -201,10 +239,15 @@ FreeDecayFit fit_free_decay(std::span<const DecayRecord> records, const PitchDec
   const Equilibrium eq = find_equilibrium(model.hydrostatic_moment, records.front().theta.back());
   fit.equilibrium_angle = eq.angle;
   fit.stiffness = eq.stiffness;
+  double delta0 = 0.0;  // first guess of the equilibrium offset, mean over the records
+  if (options.fit_equilibrium_offset) {
+    for (const auto& r : records) delta0 += estimate_center(r) - eq.angle;
+    delta0 /= static_cast<double>(records.size());
+  }
   std::vector<DecayEstimate> est;
   double td = 0.0, zeta = 0.0;
   for (const auto& r : records) {
-    est.push_back(estimate_decay(r, eq.angle));
+    est.push_back(estimate_decay(r, eq.angle + delta0));
     td += est.back().damped_period / static_cast<double>(records.size());
     zeta += est.back().damping_ratio / static_cast<double>(records.size());
   }
@@ -214,7 +257,7 @@ FreeDecayFit fit_free_decay(std::span<const DecayRecord> records, const PitchDec
   double a_max = 0.0;
   for (const auto& e : est) a_max = std::max(a_max, e.amplitude);
 
-  // scaled parameters: I_a, B, [B_q], then (θ0, θ'0) per record
+  // scaled parameters: I_a, B, [B_q], [Δ], then (θ0, θ'0) per record
   Problem p{records, {}, nullptr, &options, {}, {}, {}, 0};
   std::vector<double> lo, hi;
   auto add = [&](double base, double scale, double l, double h) {
@@ -226,6 +269,7 @@ FreeDecayFit fit_free_decay(std::span<const DecayRecord> records, const PitchDec
   add(total0 - model.inertia, total0, -0.7, 3.0);
   add(zeta * b_crit, b_crit, -1.0 - zeta, 2.0);
   if (options.fit_quadratic) add(0.0, b_crit / (omega_n * a_max), -2.0, 10.0);
+  if (options.fit_equilibrium_offset) add(delta0, a_max, -0.5, 0.5);
   for (std::size_t r = 0; r < records.size(); ++r) {
     add(est[r].initial_angle, est[r].amplitude, -0.2, 0.2);
     add(est[r].initial_velocity, omega_n * est[r].amplitude, -1.5, 1.5);
@@ -262,6 +306,8 @@ FreeDecayFit fit_free_decay(std::span<const DecayRecord> records, const PitchDec
   // report
   const std::vector<double> phys = physical(p, x.data());
   fit.parameters = parameters_of(p, phys);
+  fit.equilibrium_offset = offset_of(p, phys);
+  fit.static_moment = fit.stiffness * fit.equilibrium_offset;
   const double total = model.inertia + fit.parameters.added_inertia;
   fit.natural_period = two_pi * std::sqrt(total / fit.stiffness);
   fit.damping_ratio = fit.parameters.linear_damping / (2.0 * std::sqrt(fit.stiffness * total));

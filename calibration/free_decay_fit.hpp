@@ -1,10 +1,15 @@
 #pragma once
 // Natural period, linear and quadratic damping from free-decay records, by least squares over the
 // whole trajectories (not a logarithmic decrement): NLopt's derivative-free BOBYQA adjusts the
-// added inertia I_a, B and B_q shared by all records, and each record's initial angle and
-// velocity, on parameters scaled to order one, so that the simulated θ(t) of
-//   (I + I_a) θ'' = M_hs(θ) − B θ' − B_q θ'|θ'|
+// added inertia I_a, B and B_q shared by all records, an equilibrium offset Δ shared by all
+// records, and each record's initial angle and velocity, on parameters scaled to order one, so
+// that θ(t) = Δ + ψ(t), with ψ simulated from
+//   (I + I_a) ψ'' = M_hs(ψ) − B ψ' − B_q ψ'|ψ'|,
 // matches every record. Records released from two or more angles separate B from B_q.
+// The offset: a particle model does not float at the exact hydrostatic equilibrium of the body
+// (with dynamic boundary particles the fluid stays about dp/2 off the hull), so the record
+// oscillates about θ_eq + Δ. The restoring curve is taken as M_hs shifted by Δ, which for small Δ
+// is a constant static moment M_0 = K Δ added to M_hs; Δ is reported, not carried into the ROM.
 #include <functional>
 #include <span>
 #include <string>
@@ -25,17 +30,20 @@ using DecaySimulator = std::function<std::vector<double>(
     const PitchDecayParameters&, double theta0, double omega0, std::span<const double> time)>;
 
 struct FreeDecayOptions {
-  bool fit_initial_state = true;  // else θ(t0) = first sample, θ'(t0) = 0
-  bool fit_quadratic = true;      // else B_q = 0
-  double steps_per_period = 200;  // RK4 resolution of the default simulator
-  double xtol_rel = 1e-9;         // on the scaled parameters
+  bool fit_initial_state = true;       // else θ(t0) = first sample, θ'(t0) = 0
+  bool fit_quadratic = true;           // else B_q = 0
+  bool fit_equilibrium_offset = true;  // else Δ = 0: the record oscillates about M_hs's θ_eq
+  double steps_per_period = 200;       // RK4 resolution of the default simulator
+  double xtol_rel = 1e-9;              // on the scaled parameters
   int max_evaluations = 20000;
   DecaySimulator simulator;  // empty: RK4 of pitch_decay_model.hpp
 };
 
 struct FreeDecayFit {
   PitchDecayParameters parameters;
-  double equilibrium_angle = 0.0;        // rad
+  double equilibrium_angle = 0.0;        // θ_eq of M_hs(θ_eq) = 0 (the model's), rad
+  double equilibrium_offset = 0.0;       // Δ: the records oscillate about θ_eq + Δ, rad
+  double static_moment = 0.0;            // M_0 = K Δ, the constant moment Δ amounts to, N·m
   double stiffness = 0.0;                // K = −dM_hs/dθ at equilibrium, N·m/rad
   double natural_period = 0.0;           // 2π sqrt((I + I_a)/K), s
   double damping_ratio = 0.0;            // B / (2 sqrt(K (I + I_a)))

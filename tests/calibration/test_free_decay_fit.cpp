@@ -70,6 +70,41 @@ TEST(FreeDecayFit, WithinTwoPercentUnderRealisticNoiseAtThreeAngles) {
   }
 }
 
+TEST(FreeDecayFit, RecoversAKnownEquilibriumOffset) {
+  // the records oscillate about θ_eq + Δ, Δ = 0.04 rad (of the order a coarse SPH float shows):
+  // θ = Δ + ψ with ψ from the exact M_hs, released at θ_eq + Δ + release
+  const double offset = 0.04;
+  std::vector<DecayRecord> records{decay(0.05), decay(0.15)};
+  for (auto& r : records)
+    for (double& th : r.theta) th += offset;
+  const FreeDecayFit f = fit_free_decay(records, body);
+  expect_recovered(f, truth, 0.01);
+  EXPECT_NEAR(f.equilibrium_angle, 0.02, 1e-9);  // M_hs's own equilibrium is reported as such
+  EXPECT_NEAR(f.equilibrium_offset, offset, 1e-5);
+  EXPECT_NEAR(f.static_moment, 5000.0 * offset, 0.1);
+  for (double r : f.residual) EXPECT_LT(r, 1e-4);
+  EXPECT_NEAR(f.initial_angle[1], 0.02 + offset + 0.15, 1e-4);
+
+  // with noise as above it is still found
+  unsigned seed = 5;
+  for (auto& r : records) synthetic::add_noise(r.theta, 5e-4, seed++);
+  const FreeDecayFit g = fit_free_decay(records, body);
+  expect_recovered(g, truth, 0.02);
+  EXPECT_NEAR(g.equilibrium_offset, offset, 2e-4);
+
+  // held at Δ = 0 the 0.05 rad release never crosses θ_eq: the fit refuses it (what the coarse
+  // SPH decays did before the offset was fitted)
+  FreeDecayOptions held;
+  held.fit_equilibrium_offset = false;
+  EXPECT_THROW(fit_free_decay(records, body, held), CalibrationError);
+}
+
+TEST(FreeDecayFit, NoOffsetIsFoundWhereThereIsNone) {
+  const std::vector<DecayRecord> records{decay(0.05), decay(0.15)};
+  const FreeDecayFit f = fit_free_decay(records, body);
+  EXPECT_NEAR(f.equilibrium_offset, 0.0, 1e-6);
+}
+
 TEST(FreeDecayFit, LinearModelWithKnownReleaseState) {
   const PitchDecayParameters linear{80.0, 200.0, 0.0};
   const std::vector<DecayRecord> records{decay(0.08, linear)};
