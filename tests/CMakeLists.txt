@@ -1,5 +1,12 @@
 # One test executable per library folder; tests/<lib>/ mirrors <lib>/.
 include(GoogleTest)
+# Published reference data (validation tables, the seed paper) live beside the repository in
+# ../shared, not in it; a test that compares against them fails naming the missing file.
+set(WECSPH_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "the project's shared reference data")
+if(NOT EXISTS "${WECSPH_SHARED_DIR}/validation")
+  message(WARNING "WECSPH_SHARED_DIR=${WECSPH_SHARED_DIR} has no validation/ folder: the tests "
+                  "that compare against published data will fail (pass -DWECSPH_SHARED_DIR=...)")
+endif()
 function(wecsph_add_test_dir dir)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
   if(NOT srcs)
@@ -8,7 +15,7 @@ function(wecsph_add_test_dir dir)
   add_executable(test_${dir} ${srcs})
   target_link_libraries(test_${dir} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main wecsph_warnings)
   target_compile_definitions(test_${dir} PRIVATE WECSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-                                                 WECSPH_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
+                                                 WECSPH_SHARED_DIR="${WECSPH_SHARED_DIR}"
                                                  WECSPH_WEC_EXE="$<TARGET_FILE:wec>")
   add_dependencies(test_${dir} wec)
   gtest_discover_tests(test_${dir} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${dir} TIMEOUT 1500
