@@ -71,7 +71,7 @@ DecayEstimate estimate_decay(const DecayRecord& r, double theta_eq) {
   }
   if (crossings.size() < 3)
     throw CalibrationError(
-        fmt::format("free decay '{}': under one oscillation about θ_eq = {} rad ({} crossings)",
+        fmt::format("free decay '{}': under one oscillation about θ_eq + Δ = {} rad ({} crossings)",
                     r.name, theta_eq, crossings.size()));
   e.damped_period =
       2.0 * (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
