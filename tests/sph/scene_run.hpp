@@ -2,13 +2,23 @@
 // Test helper: run a scene file for a while and keep its probe series in memory.
 #include <omp.h>
 
+#include <fstream>
 #include <functional>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "sph/scene/scene.hpp"
 
 namespace wec::sph::scenetest {
+
+// The whole text of a file (a case to edit before loading it).
+inline std::string read_text(const std::string& file) {
+  std::ifstream in(file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
 
 inline std::string case_file(const std::string& name) {
   return std::string(WECSPH_SOURCE_DIR) + "/cases/" + name;

@@ -14,16 +14,10 @@ using namespace wec::sph;
 namespace st = wec::sph::scenetest;
 
 namespace {
-std::string read(const std::string& file) {
-  std::ifstream in(file);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // The still-water float scene with `theta0`, an optional PTO table appended, ending at `end`.
 Scene float_scene(double theta0, const std::string& pto, double end) {
-  std::string text = read(st::case_file("wavestar_still_2d.toml"));
+  std::string text = st::read_text(st::case_file("wavestar_still_2d.toml"));
   const std::string key = "theta0 = 0.0";
   const auto at = text.find(key);
   EXPECT_NE(at, std::string::npos);

@@ -18,12 +18,6 @@ using namespace wec::sph;
 namespace st = wec::sph::scenetest;
 
 namespace {
-std::string read(const std::string& file) {
-  std::ifstream in(file);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // First-harmonic coefficients (a on sin ωt, b on cos ωt) of v over [t0, t0 + T], trapezoid rule.
 std::pair<double, double> first_harmonic(const std::vector<double>& t, const std::vector<double>& v,
@@ -43,7 +37,7 @@ std::pair<double, double> first_harmonic(const std::vector<double>& t, const std
 
 TEST(ForcedOscillation, RadiationMomentHasAStableFirstHarmonic2D) {
   st::SingleThread one;
-  std::string text = read(st::case_file("wavestar_forced_2d.toml"));
+  std::string text = st::read_text(st::case_file("wavestar_forced_2d.toml"));
   for (int k = 0; k < 2; ++k) {  // tank and fluid block: 1.5 m deep
     const auto at = text.find("[0.0, -3.0]");
     ASSERT_NE(at, std::string::npos);

@@ -23,12 +23,6 @@ using namespace wec::sph;
 namespace st = wec::sph::scenetest;
 
 namespace {
-std::string read(const std::string& file) {
-  std::ifstream in(file);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 void replace(std::string& text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);
@@ -93,7 +87,7 @@ TEST(HardCases, WedgeDroppedFromTenCentimetresStaysStable) {
 
 TEST(HardCases, FloatInTheExtremeWaveLeavesTheWaterStably2D) {
   st::SingleThread one;
-  std::string text = read(st::case_file("wavestar_free_extreme_2d.toml"));
+  std::string text = st::read_text(st::case_file("wavestar_free_extreme_2d.toml"));
   replace(text, "lower = [-0.6, -3.0]", "lower = [1.9, -3.0]");  // tank
   replace(text, "upper = [16.0, 2.2]", "upper = [12.0, 2.2]");
   replace(text, "lower = [0.0, -3.0]", "lower = [2.5, -3.0]");  // fluid block
