@@ -22,15 +22,16 @@ void build_neighbour_list(const CellList<Dim>& cells, const double* position, co
   // Each thread fills its own buffer for its block of i (static schedule: one contiguous block
   // per thread), writing every candidate and advancing only for a neighbour, so the scan has no
   // unpredictable branch. The blocks are copied into place once the offsets are known.
-  std::vector<std::vector<std::uint32_t>> buffers;
-  std::vector<std::size_t> first_i;
+  auto& buffers = list.thread_buffers;
+  std::vector<std::size_t> first_i, used_by;
 #pragma omp parallel if (sn > 256)
   {
     const int t = omp_get_thread_num();
 #pragma omp single
     {
-      buffers.resize(omp_get_num_threads());
+      buffers.resize(std::max<std::size_t>(buffers.size(), omp_get_num_threads()));
       first_i.assign(omp_get_num_threads(), n);
+      used_by.assign(omp_get_num_threads(), 0);
     }
     auto& buf = buffers[t];
     std::size_t used = 0;
@@ -63,7 +64,7 @@ void build_neighbour_list(const CellList<Dim>& cells, const double* position, co
         });
       count[i + 1] = used - used_before;
     }
-    buf.resize(used);
+    used_by[t] = used;  // the buffer keeps its size (only grows): no zero-fill next step
 #pragma omp barrier
 #pragma omp single
     {
@@ -72,7 +73,7 @@ void build_neighbour_list(const CellList<Dim>& cells, const double* position, co
     }
     if (first_i[t] < n)
       std::memcpy(list.index.data() + list.begin[first_i[t]], buf.data(),
-                  buf.size() * sizeof(std::uint32_t));
+                  used_by[t] * sizeof(std::uint32_t));
   }
 }
 

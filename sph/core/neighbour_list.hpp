@@ -15,6 +15,9 @@ struct NeighbourList {
   std::vector<std::size_t> begin;  // n + 1 offsets into index
   std::vector<std::uint32_t> index;
   double radius = 0.0;
+  // per-thread scratch kept between builds, so a step neither allocates nor zero-fills (fresh
+  // pages every step serialised the threads on page faults)
+  std::vector<std::vector<std::uint32_t>> thread_buffers;
   std::size_t size() const { return begin.empty() ? 0 : begin.size() - 1; }
 };
 
