@@ -37,6 +37,14 @@ void expect_healthy(const Simulation& sim) {
 }
 }  // namespace
 
+namespace {
+// The linear PTO table of the 2D float: WECCCOMP x2 cylinder ends (the device file's), damping C.
+std::string linear_pto(const std::string& C) {
+  return "[bodies.pto]\nkind = \"linear\"\nC = " + C +
+         "\nsupport = [3.402, 2.518]\narm_point = [3.11880307, 1.976488051]\n";
+}
+}  // namespace
+
 TEST(BodyScenes, HingedFloatStaysAtItsStillWaterEquilibrium2D) {
   st::SingleThread one;
   Scene scene = float_scene(0.0, "", 5.0);
@@ -51,10 +59,7 @@ TEST(BodyScenes, HingedFloatStaysAtItsStillWaterEquilibrium2D) {
 
 TEST(BodyScenes, PtoEnergyEqualsTheIntegralOfCvr2) {
   st::SingleThread one;
-  const std::string pto =
-      "[bodies.pto]\nkind = \"linear\"\nC = 2e4\nsupport = [3.402, 2.518]\n"
-      "arm_point = [3.11880307, 1.976488051]\n";
-  Scene scene = float_scene(0.08, pto, 2.0);
+  Scene scene = float_scene(0.08, linear_pto("2e4"), 2.0);
   const auto s = st::run(scene, 2.0, 0.005);
   const auto power = s.column("float.pto_power");
   const auto energy = s.column("float.pto_energy");
@@ -68,10 +73,7 @@ TEST(BodyScenes, PtoEnergyEqualsTheIntegralOfCvr2) {
 
 TEST(BodyScenes, HugePtoDampingHoldsTheFloat) {
   st::SingleThread one;
-  const std::string pto =
-      "[bodies.pto]\nkind = \"linear\"\nC = 1e9\nsupport = [3.402, 2.518]\n"
-      "arm_point = [3.11880307, 1.976488051]\n";
-  Scene scene = float_scene(0.05, pto, 1.0);
+  Scene scene = float_scene(0.05, linear_pto("1e9"), 1.0);
   const auto s = st::run(scene, 1.0, 0.01);
   for (double t : s.column("float.theta")) EXPECT_NEAR(t, 0.05, 1e-3);
   // fluid density within ±3% of rho0 (hydrostatic compression at 3 m is about 1%)
