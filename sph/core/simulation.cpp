@@ -302,10 +302,7 @@ void Simulation::step_impl() {
     }
     moved2 = std::max(moved2, r2);
   }
-  if (!(4.0 * moved2 < skin() * skin())) {
-    sort_by_cell<Dim>(true);
-    ++list_rebuilds_;
-  }
+  if (!(4.0 * moved2 < skin() * skin())) sort_by_cell<Dim>(true);
   compute_rates<Dim>();
   bool finite = true;
 #pragma omp parallel for schedule(static) if (n > kParallelMin) reduction(&& : finite)

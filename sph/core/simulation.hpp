@@ -108,7 +108,6 @@ class Simulation {
   CellList<2> cells2_;
   CellList<3> cells3_;
   NeighbourList neighbours_;
-  long long list_rebuilds_ = 0;  // corrector rebuilds (a particle moved half a skin in a step)
   PairLoopFunction<2> loop2_ = nullptr;
   PairLoopFunction<3> loop3_ = nullptr;
 
