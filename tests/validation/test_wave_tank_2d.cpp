@@ -4,18 +4,19 @@
 // and the travel to the last gauge (t >= 8 s), every wave at the gauges before the float position
 // (x = 0.53, 2, 3, 4 m) has its height within 5% of H over at least 3 periods, their mean period
 // is within 1% of T, and the two-gauge (x = 2, 4 m) reflection coefficient over the last 3 whole
-// periods (after the wave reflected by the zone is back at the gauges, t > 11.4 s) is below 10%.
+// periods (t > 11.4 s, when the front of the first waves, travelling at c_g = 2.52 m/s from t = 0,
+// is back from the zone's start at x = 4 m) is below 10%. In this tank the reflection of the
+// full-height waves (after the ramp) is back at x = 2 m only at t = 5.6 + 30 / c_g = 17.5 s, so
+// the window holds mostly the reflection of the ramp; the CI test in the short tank
+// (tests/sph/waves/test_wave_tank_2d.cpp) measures it with the full reflected wave present.
+// Criterion code shared with it: tests/sph/waves/wave_tank_criterion.hpp.
 // Why not CI: 9 300 particles x 32 000 steps = 3e8 particle-steps, 1171 s wall on the shared
 // 2-core machine (load ~6; several minutes on an idle core). Measured results: docs/VALIDATION.md.
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <cstdio>
-
 #include "sph/input/parameter_dictionary.hpp"
-#include "sph/waves/wave_theory.hpp"
 #include "tests/sph/scene_run.hpp"
-#include "tests/sph/waves/wave_analysis.hpp"
+#include "tests/sph/waves/wave_tank_criterion.hpp"
 
 using namespace wec::sph;
 namespace st = wec::sph::scenetest;
@@ -23,38 +24,18 @@ namespace wt = wec::sph::wavetest;
 
 TEST(WaveTank2D, HeightPeriodAndReflectionAtTheGaugesBeforeTheFloat) {
   st::SingleThread one;
-  const double H = 0.25, T = 2.8, depth = 3.0, end = 20.0, t0 = 8.0;
+  const double end = 20.0;
   auto d = wec::input::Dictionary::from_file(st::case_file("wave_tank_long_2d.toml"));
   d->set("domain.dp=0.1");
   Scene scene = build_scene(*d);
   const auto s = st::run(scene, end, 0.01);
-  for (const char* g : {"eta_p1", "eta_2", "eta_3", "eta_4"}) {
-    const auto w = wt::zero_upcrossing(s.time, s.column(g), t0);
-    ASSERT_GE(w.heights.size(), 3u) << g;
-    for (std::size_t i = 0; i < w.heights.size(); ++i) {
-      std::printf("%s wave %zu: H = %.4f m (%+.1f%%), T = %.4f s (%+.2f%%)\n", g, i, w.heights[i],
-                  100.0 * (w.heights[i] / H - 1.0), w.periods[i], 100.0 * (w.periods[i] / T - 1.0));
-      EXPECT_NEAR(w.heights[i] / H, 1.0, 0.05) << g << " wave " << i;
-    }
-    // the wave period: the mean of the up-crossing periods (single ones scatter by about 1%)
-    double mean = 0.0;
-    for (double p : w.periods) mean += p / static_cast<double>(w.periods.size());
-    EXPECT_NEAR(mean / T, 1.0, 0.01) << g;
-  }
-  // two-gauge separation over the last 3 whole periods
-  const double omega = 2.0 * M_PI / T, k = wec::waves::wavenumber(omega, depth, 9.81);
-  const int periods = 3;
-  const double t_r = end - periods * T;
-  std::vector<double> t, e1, e2;
-  const auto a = s.column("eta_2"), b = s.column("eta_4");
-  for (std::size_t i = 0; i < s.time.size(); ++i)
-    if (s.time[i] >= t_r - 1e-9 && s.time[i] < end - 1e-9) {
-      t.push_back(s.time[i]);
-      e1.push_back(a[i]);
-      e2.push_back(b[i]);
-    }
-  const auto r = wt::two_gauge(t, e1, e2, 2.0, k, omega);
-  std::printf("two-gauge (x = 2, 4 m, %d periods): incident H = %.4f m, K_r = %.3f\n", periods,
-              2.0 * r.incident, r.reflected / r.incident);
-  EXPECT_LT(r.reflected / r.incident, 0.10);
+  wt::TankCriterion c;
+  c.gauges = {"eta_p1", "eta_2", "eta_3", "eta_4"};
+  c.t_heights = 8.0;
+  c.near = "eta_2";
+  c.far = "eta_4";
+  c.dx = 2.0;
+  c.t_reflection = 11.4;
+  c.min_reflection_periods = 3;
+  wt::check_wave_tank(s, c, end);
 }
