@@ -4,11 +4,15 @@
 //  - the wedge dropped from H_d = 0.10 m (cases/wedge_entry_hd010_2d.toml) at dp = 0.01 m, 0.1 s;
 //  - the freely pitching 2D float in the extreme wave H = 0.68 m, T = 2.0 s
 //    (cases/wavestar_free_extreme_2d.toml) at dp = 0.1 m, the paddle at x = 2.5 m (2 m up-wave
-//    of the float), the tank ending at 12 m (damping zone 8.5-12 m), 1 ramp period, 7 s, so that
-//    full-height waves reach the float within the run. Measured (docs/VALIDATION.md): at this
-//    resolution and length the float rises to 0.3 rad but does not fully leave the water (the fluid
-//    moment stays above 40% of its at-rest value); the test checks stability and that the float is
-//    thrown well off its rest pose (theta range > 0.3 rad), not the emergence itself.
+//    of the float), the tank ending at 12 m (damping zone 8.5-12 m), 1 ramp period, 9.5 s: past
+//    the instant (t = 9.3 s) at which the wave unloaded the float most in a 14 s run.
+//    The float does NOT leave the water in any set-up that fits CI (docs/VALIDATION.md, hard
+//    cases: the fluid moment falls at best to 13% of its at-rest value at dp = 0.1 m, 16% at
+//    dp = 0.05 m in a 2 m deep tank, 33% with T scaled by the 2D section's natural period): the 2D
+//    section heaves nearly in phase with the wave, and at dp = 0.1 m the fluid still pushes on the
+//    hull from 2h = 0.34 m away, close to the 0.4 m draught. The test checks stability, that the
+//    float is thrown well off its rest pose (theta range > 0.3 rad) and that the wave unloads it to
+//    under a quarter of its at-rest moment at some instant, not the emergence itself.
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -85,7 +89,7 @@ TEST(HardCases, WedgeDroppedFromTenCentimetresStaysStable) {
   EXPECT_GT(v.back(), v.front());          // and the water slowed it
 }
 
-TEST(HardCases, FloatInTheExtremeWaveLeavesTheWaterStably2D) {
+TEST(HardCases, FloatInTheExtremeWaveStaysStableAndIsUnloaded2D) {
   st::SingleThread one;
   std::string text = st::read_text(st::case_file("wavestar_free_extreme_2d.toml"));
   replace(text, "lower = [-0.6, -3.0]", "lower = [1.9, -3.0]");  // tank
@@ -98,8 +102,8 @@ TEST(HardCases, FloatInTheExtremeWaveLeavesTheWaterStably2D) {
   auto d = wec::input::Dictionary::from_string(text, "wavestar_free_extreme_2d.toml");
   d->set("domain.dp=0.1");
   d->set("bodies.paddle.prescribed.ramp_periods=1.0");
-  const double end = 7.0;
-  d->set("time.end=7.0");
+  const double end = 9.5;
+  d->set("time.end=9.5");
   Scene scene = build_scene(*d);
   Health health;
   health.x_lo = 1.9;
@@ -122,6 +126,6 @@ TEST(HardCases, FloatInTheExtremeWaveLeavesTheWaterStably2D) {
       "(at rest %.0f), max |rho/rho0 - 1| away from the float %.4f\n",
       health.steps, th_min, th_max, m_min, m_static, health.worst_density);
   EXPECT_LT(health.worst_density, 0.03);
-  EXPECT_GT(th_max - th_min, 0.3);   // the extreme wave throws the float about
-  EXPECT_LT(m_min, 0.6 * m_static);  // and unloads it (measured: 40% of the at-rest moment)
+  EXPECT_GT(th_max - th_min, 0.3);    // the extreme wave throws the float about
+  EXPECT_LT(m_min, 0.25 * m_static);  // and unloads it (measured: 13% of the at-rest moment)
 }
