@@ -71,8 +71,11 @@ def wave_tank(a):
     if a.pair:
         g1, g2, dx = a.pair[0], a.pair[1], float(a.pair[2])
         m = t >= t0
-        n = int((t[m][-1] - t[m][0]) / a.T)
-        mm = m & (t <= t[m][0] + n * a.T)
+        # whole periods from t0, up to one sample interval short (samples fall on step times, so a
+        # record that ends n periods after t0 spans slightly less), samples in [t0, t0 + n T) as in
+        # tests/sph/waves/wave_tank_criterion.hpp
+        n = int((t[m][-1] - t[m][0] + np.median(np.diff(t[m]))) / a.T)
+        mm = m & (t < t[m][0] + n * a.T - 1e-9)
         ai, ar = goda_reflection(t[mm], s[g1][mm] - s[g1][mm].mean(), s[g2][mm] - s[g2][mm].mean(), dx, k, omega)
         print(f"reflection ({g1}, {g2}, dx = {dx} m, {n} periods): K_r = {ar / ai:.3f}, incident H = {2 * ai:.4f} m")
     if a.out:
