@@ -49,30 +49,34 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const std::vector<Obtai
   CalibrationResult res;
   auto problem = [&](std::string s) { res.problems.push_back(std::move(s)); };
 
-  // free decays: B_q for the file, I_a and B at ω_n and the natural period as checks
+  // free decays: B_q for the file (unless the plan takes it from the forced runs), I_a and B at
+  // ω_n and the natural period as checks
+  const bool bq_from_forced = plan.quadratic_damping == QuadraticDampingSource::forced;
+  res.quadratic_damping_from_forced = bq_from_forced;
   std::vector<DecayRecord> decays;
   for (const auto& o : runs)
     if (o.planned->kind == RunKind::free_decay) {
       decays.push_back(decay_record(o, plan));
       res.decay_runs.push_back(o.planned->name);
     }
-  FreeDecayOptions decay_options;
-  decay_options.simulator = body.decay_simulator;
-  res.decay =
-      fit_free_decay(decays, PitchDecayModel{body.inertia, body.hydrostatic_moment}, decay_options);
-  for (std::size_t i = 0; i < decays.size(); ++i)
-    if (res.decay.residual[i] > plan.max_decay_residual)
-      problem(
-          fmt::format("free decay '{}': residual {:.3g} above calibration.max_decay_residual "
-                      "{:.3g} (the model does not follow the SPH trajectory)",
-                      decays[i].name, res.decay.residual[i], plan.max_decay_residual));
-  if (res.decay.parameters.linear_damping < 0)
-    problem(fmt::format("free decay: negative linear damping B = {:.4g} N·m·s/rad",
-                        res.decay.parameters.linear_damping));
-  if (res.decay.parameters.quadratic_damping < 0)
-    problem(fmt::format("free decay: negative quadratic damping B_q = {:.4g} N·m·s²/rad²",
-                        res.decay.parameters.quadratic_damping));
-  const double bq = std::max(0.0, res.decay.parameters.quadratic_damping);
+  if (!decays.empty()) {
+    FreeDecayOptions decay_options;
+    decay_options.simulator = body.decay_simulator;
+    res.decay = fit_free_decay(decays, PitchDecayModel{body.inertia, body.hydrostatic_moment},
+                               decay_options);
+    for (std::size_t i = 0; i < decays.size(); ++i)
+      if (res.decay.residual[i] > plan.max_decay_residual)
+        problem(
+            fmt::format("free decay '{}': residual {:.3g} above calibration.max_decay_residual "
+                        "{:.3g} (the model does not follow the SPH trajectory)",
+                        decays[i].name, res.decay.residual[i], plan.max_decay_residual));
+    if (res.decay.parameters.linear_damping < 0)
+      problem(fmt::format("free decay: negative linear damping B = {:.4g} N·m·s/rad",
+                          res.decay.parameters.linear_damping));
+    if (!bq_from_forced && res.decay.parameters.quadratic_damping < 0)
+      problem(fmt::format("free decay: negative quadratic damping B_q = {:.4g} N·m·s²/rad²",
+                          res.decay.parameters.quadratic_damping));
+  }
 
   // forced oscillations, one fit per run
   const ForcedOscillationModel forced_model{MeasuredMoment::fluid, body.inertia,
@@ -93,6 +97,18 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const std::vector<Obtai
       problem(fmt::format("forced '{}': moment residual {:.3g} above {:.3g}", f.run,
                           f.fit.moment_residual, plan.max_moment_residual));
     res.forced.push_back(f);
+  }
+  double bq = std::max(0.0, res.decay.parameters.quadratic_damping);
+  if (bq_from_forced) {
+    std::vector<ForcedOscillationResult> fits;
+    for (const auto& f : res.forced) fits.push_back(f.fit);
+    res.forced_quadratic_damping = pooled_quadratic_damping(fits);
+    if (res.forced_quadratic_damping < 0)
+      problem(fmt::format(
+          "forced oscillation: negative quadratic damping B_q = {:.4g} N·m·s²/rad² (the "
+          "equivalent damping falls with amplitude)",
+          res.forced_quadratic_damping));
+    bq = std::max(0.0, res.forced_quadratic_damping);
   }
 
   // fixed float: excitation against the incident elevation
@@ -183,22 +199,38 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const std::vector<Obtai
   std::vector<std::string> decay_lines;
   for (std::size_t i = 0; i < decays.size(); ++i)
     decay_lines.push_back(fmt::format("{} residual {:.3g}", decays[i].name, res.decay.residual[i]));
-  p["equilibrium_offset"] = fmt::format(
-      "SPH free decay fit: the SPH float oscillates about θ_eq + Δ with Δ = {:.6g} rad "
-      "(θ_eq = {:.6g} rad from the ROM's hydrostatics; as a constant moment M_0 = K Δ = {:.6g} "
-      "N·m, K = {:.6g} N·m/rad). A particle-model artefact (the DBC gap, docs/CALIBRATION.md), "
-      "fitted so as not to bias the damping, and not carried into the ROM",
-      res.decay.equilibrium_offset, res.decay.equilibrium_angle, res.decay.static_moment,
-      res.decay.stiffness);
-  p["quadratic_damping"] = fmt::format(
-      "SPH free decay, whole-trajectory least squares ({}) of (I + I_a) ψ'' = M_hs(ψ) − B ψ' − "
-      "B_q ψ'|ψ'|, θ = Δ + ψ, with the ROM's hydrostatics: B_q = {:.6g}, and at the natural "
-      "frequency "
-      "I_a = {:.6g} kg·m², B = {:.6g} N·m·s/rad, natural period {:.4f} s, damping ratio {:.4f}; "
-      "runs: {}",
-      res.decay.algorithm, res.decay.parameters.quadratic_damping,
-      res.decay.parameters.added_inertia, res.decay.parameters.linear_damping,
-      res.decay.natural_period, res.decay.damping_ratio, join(decay_lines, ", "));
+  if (!decays.empty())
+    p["equilibrium_offset"] = fmt::format(
+        "SPH free decay fit: the SPH float oscillates about θ_eq + Δ with Δ = {:.6g} rad "
+        "(θ_eq = {:.6g} rad from the ROM's hydrostatics; as a constant moment M_0 = K Δ = {:.6g} "
+        "N·m, K = {:.6g} N·m/rad). A particle-model artefact (the DBC gap, docs/CALIBRATION.md), "
+        "fitted so as not to bias the damping, and not carried into the ROM",
+        res.decay.equilibrium_offset, res.decay.equilibrium_angle, res.decay.static_moment,
+        res.decay.stiffness);
+  const std::string decay_text =
+      decays.empty()
+          ? "no free decays in the plan"
+          : fmt::format(
+                "SPH free decay, whole-trajectory least squares ({}) of (I + I_a) ψ'' = M_hs(ψ) − "
+                "B ψ' − "
+                "B_q ψ'|ψ'|, θ = Δ + ψ, with the ROM's hydrostatics: B_q = {:.6g}, and at the "
+                "natural "
+                "frequency "
+                "I_a = {:.6g} kg·m², B = {:.6g} N·m·s/rad, natural period {:.4f} s, damping ratio "
+                "{:.4f}; "
+                "runs: {}",
+                res.decay.algorithm, res.decay.parameters.quadratic_damping,
+                res.decay.parameters.added_inertia, res.decay.parameters.linear_damping,
+                res.decay.natural_period, res.decay.damping_ratio, join(decay_lines, ", "));
+  p["quadratic_damping"] =
+      bq_from_forced
+          ? fmt::format(
+                "SPH forced oscillation at two or more amplitudes per period (calibration."
+                "quadratic_damping = \"forced\"): least squares of B_eq(ω, θa) = B(ω) + (8/3π) "
+                "B_q ω θa with one B_q over all periods, B_q = {:.6g} N·m·s²/rad²; free decays "
+                "(checks, not used for B_q): {}",
+                res.forced_quadratic_damping, decay_text)
+          : decay_text;
   std::vector<std::string> forced_lines;
   for (const auto& f : res.forced)
     forced_lines.push_back(fmt::format(
@@ -213,8 +245,8 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const std::vector<Obtai
       join(forced_lines, "; "));
   p["radiation_damping"] = fmt::format(
       "SPH forced oscillation as for added_inertia: B(ω) = Im(R1/Θ)/ω less the Lorentz-equivalent "
-      "quadratic damping (8/3π) B_q ω θa with the free-decay B_q, mean over the amplitudes; "
-      "runs as listed under added_inertia");
+      "quadratic damping (8/3π) B_q ω θa with the B_q of quadratic_damping, mean over the "
+      "amplitudes; runs as listed under added_inertia");
   std::vector<std::string> exc_lines;
   for (const auto& e : res.excitation)
     exc_lines.push_back(fmt::format(
@@ -234,13 +266,16 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const std::vector<Obtai
 std::string calibration_summary(const CalibrationResult& r) {
   std::ostringstream s;
   const auto& d = r.decay;
-  s << fmt::format(
-      "free decay ({} runs): natural period {:.4f} s, I_a(ω_n) {:.5g} kg·m², "
-      "B(ω_n) {:.5g} N·m·s/rad, B_q {:.5g} N·m·s²/rad², ζ {:.4f}, {} evaluations\n"
-      "  equilibrium offset Δ {:.5g} rad about θ_eq {:.5g} rad (M_0 = K Δ = {:.5g} N·m)\n",
-      r.decay_runs.size(), d.natural_period, d.parameters.added_inertia,
-      d.parameters.linear_damping, d.parameters.quadratic_damping, d.damping_ratio, d.evaluations,
-      d.equilibrium_offset, d.equilibrium_angle, d.static_moment);
+  if (r.decay_runs.empty())
+    s << "free decay: none in the plan\n";
+  else
+    s << fmt::format(
+        "free decay ({} runs): natural period {:.4f} s, I_a(ω_n) {:.5g} kg·m², "
+        "B(ω_n) {:.5g} N·m·s/rad, B_q {:.5g} N·m·s²/rad², ζ {:.4f}, {} evaluations\n"
+        "  equilibrium offset Δ {:.5g} rad about θ_eq {:.5g} rad (M_0 = K Δ = {:.5g} N·m)\n",
+        r.decay_runs.size(), d.natural_period, d.parameters.added_inertia,
+        d.parameters.linear_damping, d.parameters.quadratic_damping, d.damping_ratio, d.evaluations,
+        d.equilibrium_offset, d.equilibrium_angle, d.static_moment);
   for (std::size_t i = 0; i < r.decay_runs.size(); ++i)
     s << fmt::format("  {:<24} residual {:.3g}\n", r.decay_runs[i], d.residual[i]);
   s << "forced oscillation:\n";
@@ -257,6 +292,10 @@ std::string calibration_summary(const CalibrationResult& r) {
         "moment {:.3g} elevation {:.3g}\n",
         e.run, e.period, e.fit.wave_amplitude, e.fit.amplitude, e.fit.phase, e.fit.moment_residual,
         e.fit.elevation_residual);
+  s << fmt::format("quadratic damping B_q for the file: {:.5g} N·m·s²/rad² ({})\n",
+                   r.table.quadratic_damping,
+                   r.quadratic_damping_from_forced ? "pooled over the forced runs' amplitudes"
+                                                   : "from the free decays");
   s << "table:\n  omega      I_a         B          |X|        phase    (B, B_q from amplitudes)\n";
   const auto& t = r.table;
   for (std::size_t i = 0; i < t.omega.size(); ++i)

@@ -2,6 +2,7 @@
 // The calibration itself: from the runs of a plan to the [hydrodynamics] table of a device file,
 // with every fit's residual, a list of problems (poor fits, negative damping) and the provenance.
 //   free decays      -> B_q (and I_a, B at the natural frequency, the natural period: checks)
+//                       or, with quadratic_damping = "forced", B_q pooled over the forced runs
 //   forced at (T, θa) -> I_a(ω) (mean over amplitudes), B(ω) = B_eq − (8/3π) B_q ω θa (mean)
 //   fixed float at T -> X(ω), against the incident elevation (own gauge or an empty-tank run)
 #include <functional>
@@ -38,8 +39,10 @@ struct NamedExcitationFit {
 };
 
 struct CalibrationResult {
-  FreeDecayFit decay;
+  FreeDecayFit decay;  // default (zeros) when the plan has no free decays
   std::vector<std::string> decay_runs;
+  bool quadratic_damping_from_forced = false;  // the plan's calibration.quadratic_damping
+  double forced_quadratic_damping = 0.0;       // pooled B_q of the forced runs, when it asks
   std::vector<NamedForcedFit> forced;
   std::vector<NamedExcitationFit> excitation;
   std::vector<DampingSplit> split;  // per table row, from the amplitudes (a consistency check)

@@ -117,6 +117,14 @@ CalibrationPlan read_calibration_plan(const std::string& file,
   plan.device_edits = string_list(cal, "device_set");
   plan.runs_directory = resolve(base, cal.string("runs"));
   plan.allow_incomplete = cal.boolean("allow_incomplete", false);
+  const std::string bq_source = cal.string("quadratic_damping", "free_decay");
+  if (bq_source == "free_decay")
+    plan.quadratic_damping = QuadraticDampingSource::free_decay;
+  else if (bq_source == "forced")
+    plan.quadratic_damping = QuadraticDampingSource::forced;
+  else
+    cal.fail("quadratic_damping",
+             fmt::format("'{}' is not a source of B_q: \"free_decay\" or \"forced\"", bq_source));
   plan.max_decay_residual =
       cal.number("max_decay_residual", plan.max_decay_residual, Range::open_closed(0, 1));
   plan.max_moment_residual =
@@ -209,7 +217,10 @@ CalibrationPlan read_calibration_plan(const std::string& file,
           file, T, n));
   }
   const std::size_t n_decay = plan.of_kind(RunKind::free_decay).size();
-  const std::size_t need_decay = plan.allow_incomplete ? 1 : 2;
+  // B_q from the forced runs: free decays become optional checks (natural period)
+  const std::size_t need_decay = plan.quadratic_damping == QuadraticDampingSource::forced ? 0
+                                 : plan.allow_incomplete                                  ? 1
+                                                                                          : 2;
   const std::size_t need_periods = plan.allow_incomplete ? 1 : 5;
   if (n_decay < need_decay || forced_periods.size() < need_periods)
     throw InputError(fmt::format(

@@ -14,6 +14,12 @@ namespace wec::calibration {
 enum class RunKind { free_decay, forced, fixed, empty_tank };
 const char* to_string(RunKind kind);
 
+// Where the quadratic damping B_q of the device file comes from: the free decays (their
+// whole-trajectory fit), or the forced oscillations' two or more amplitudes (one B_q pooled over
+// every period, a B per period). The second is for floats whose free decay is too heavily damped
+// to identify B_q (one swing, then a creep: the 2D section at coarse dp, docs/CALIBRATION.md).
+enum class QuadraticDampingSource { free_decay, forced };
+
 struct PlannedRun {
   RunKind kind = RunKind::free_decay;
   std::string name;           // folder under the runs directory, unique in the plan
@@ -39,7 +45,8 @@ struct CalibrationPlan {
   int threads = 0;                        // for the SPH runs; 0 = the solver's default
   bool same_commit = false;              // reuse only runs of this exact commit (else same version)
   std::vector<std::string> scene_edits;  // [sph] set: scene edits applied to every run first
-  bool allow_incomplete = false;      // accept fewer runs than the minimum (tests, drafts)
+  bool allow_incomplete = false;  // accept fewer runs than the minimum (tests, drafts)
+  QuadraticDampingSource quadratic_damping = QuadraticDampingSource::free_decay;
   double max_decay_residual = 0.05;   // RMS misfit / amplitude of a free-decay fit
   double max_moment_residual = 0.3;   // share of a forced/fixed moment not in its first harmonic
   double max_motion_residual = 0.05;  // share of a forced motion not at its frequency

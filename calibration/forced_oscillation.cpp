@@ -3,6 +3,7 @@
 #include <cmath>
 #include <complex>
 #include <numbers>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -94,6 +95,40 @@ DampingSplit split_quadratic_damping(std::span<const ForcedOscillationResult> sa
   s.quadratic = (n * sub - su * sb) / det;
   s.linear = (sb - s.quadratic * su) / n;
   return s;
+}
+
+double pooled_quadratic_damping(std::span<const ForcedOscillationResult> fits) {
+  // eliminating each B_j leaves B_q = Σ (u − ū_j)(B_eq − B̄_j) / Σ (u − ū_j)², sums over every fit,
+  // ū_j and B̄_j the means at its frequency
+  double sxy = 0, sxx = 0, scale = 0;
+  std::vector<bool> done(fits.size(), false);
+  for (std::size_t i = 0; i < fits.size(); ++i) {
+    if (done[i]) continue;
+    std::vector<std::size_t> group;
+    for (std::size_t j = i; j < fits.size(); ++j)
+      if (!done[j] && std::abs(fits[j].omega - fits[i].omega) <= 1e-9 * fits[i].omega) {
+        group.push_back(j);
+        done[j] = true;
+      }
+    double mu = 0, mb = 0;
+    for (auto j : group) {
+      mu += 8.0 / (3.0 * std::numbers::pi) * fits[j].omega * fits[j].amplitude;
+      mb += fits[j].damping;
+    }
+    mu /= static_cast<double>(group.size());
+    mb /= static_cast<double>(group.size());
+    for (auto j : group) {
+      const double du = 8.0 / (3.0 * std::numbers::pi) * fits[j].omega * fits[j].amplitude - mu;
+      sxy += du * (fits[j].damping - mb);
+      sxx += du * du;
+      scale += mu * mu;
+    }
+  }
+  if (!(sxx > 1e-12 * scale))
+    throw CalibrationError(
+        "quadratic damping from forced runs: needs some frequency forced at two or more distinct "
+        "amplitudes");
+  return sxy / sxx;
 }
 
 }  // namespace wec::calibration

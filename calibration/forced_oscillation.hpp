@@ -66,4 +66,11 @@ struct DampingSplit {
 };
 DampingSplit split_quadratic_damping(std::span<const ForcedOscillationResult> same_omega);
 
+// One B_q shared by every frequency, a linear B per frequency: least squares of
+// B_eq(ω_j, θa) = B_j + (8/3π) B_q ω_j θa over fits at several frequencies (each at two or more
+// amplitudes). Pooling the within-frequency slopes weights each frequency by the spread of its
+// amplitudes, so a single noisy pair cannot dominate. Throws if no frequency has two distinct
+// amplitudes.
+double pooled_quadratic_damping(std::span<const ForcedOscillationResult> fits);
+
 }  // namespace wec::calibration

@@ -178,6 +178,39 @@ TEST(Calibrate, PoorFitsAndNegativeDampingAreReported) {
   EXPECT_NE(res.provenance.at("problems").find("negative radiation damping"), std::string::npos);
 }
 
+TEST(Calibrate, QuadraticDampingFromTheForcedRunsNeedsNoFreeDecay) {
+  // calibration.quadratic_damping = "forced": B_q pooled over the forced runs' two amplitudes;
+  // a plan without free decays is then complete, and the table is the same
+  TempDir dir("calibrate_bq_forced");
+  synthetic::Truth truth;
+  truth.releases = {};
+  synthetic::write_synthetic_calibration(dir.str(), truth);
+  const std::string no_decay = message_of([&] { read_calibration_plan(dir.file("plan.toml")); });
+  EXPECT_NE(no_decay.find("[[free_decay]]"), std::string::npos) << no_decay;
+  const CalibrationPlan plan =
+      read_calibration_plan(dir.file("plan.toml"), {"calibration.quadratic_damping=\"forced\""});
+  EXPECT_EQ(plan.quadratic_damping, QuadraticDampingSource::forced);
+  std::ostringstream log;
+  const CalibrationResult res =
+      calibrate(plan, obtain_runs(plan, {}, truth.version, log), body_of(truth), "test");
+  EXPECT_TRUE(res.problems.empty()) << calibration_summary(res);
+  EXPECT_TRUE(res.decay_runs.empty());
+  EXPECT_NEAR(res.table.quadratic_damping, truth.quadratic, 0.01 * truth.quadratic);
+  for (std::size_t i = 0; i < res.table.omega.size(); ++i) {
+    const double w = res.table.omega[i];
+    EXPECT_NEAR(res.table.radiation_damping[i], truth.damping(w), 0.01 * truth.damping(w)) << w;
+    EXPECT_NEAR(res.table.added_inertia[i], truth.added(w), 0.01 * truth.added(w)) << w;
+  }
+  EXPECT_NE(res.provenance.at("quadratic_damping").find("no free decays"), std::string::npos);
+  EXPECT_EQ(res.provenance.count("equilibrium_offset"), 0u);
+  EXPECT_NE(calibration_summary(res).find("pooled over the forced runs"), std::string::npos);
+  // an unknown source is refused, naming the key
+  const std::string bad = message_of([&] {
+    read_calibration_plan(dir.file("plan.toml"), {"calibration.quadratic_damping=\"guess\""});
+  });
+  EXPECT_NE(bad.find("quadratic_damping"), std::string::npos) << bad;
+}
+
 TEST(CalibrationPlan, BadPlansGetClearErrors) {
   TempDir dir("calibrate_plan");
   const synthetic::Truth truth;

@@ -17,20 +17,10 @@
 #include "tests/calibration/cli_helpers.hpp"
 #include "tests/sph/io/temp_dir.hpp"
 
+using wec::calibration::clitest::json_number;
 using wec::calibration::clitest::read;
 using wec::calibration::clitest::run_wec;
 using wec::sph::io::testing::TempDir;
-
-namespace {
-
-// The number after "key": in a flat JSON text (the first occurrence after `from`).
-double json_number(const std::string& json, const std::string& key, std::size_t from = 0) {
-  const auto at = json.find("\"" + key + "\": ", from);
-  if (at == std::string::npos) return std::nan("");
-  return std::strtod(json.c_str() + at + key.size() + 4, nullptr);
-}
-
-}  // namespace
 
 TEST(WecSpotcheck, RunsSphAtTheRomOptimumAndItsMultiples) {
   TempDir dir("cmd_spotcheck");

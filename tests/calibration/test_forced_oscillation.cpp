@@ -114,6 +114,28 @@ TEST(ForcedOscillation, TwoAmplitudesSeparateQuadraticDrag) {
   EXPECT_THROW(split_quadratic_damping(fits), CalibrationError);
 }
 
+TEST(ForcedOscillation, OneQuadraticDragPooledOverFrequencies) {
+  // a linear damping that changes with ω, one B_q: the pooled fit recovers B_q, and each
+  // frequency's B follows as B_eq − (8/3π) B_q ω θa
+  Truth b;
+  b.drag = 900.0;
+  std::vector<ForcedOscillationResult> fits;
+  for (double omega : {2.0, 3.0, 4.5}) {
+    b.damping = 300.0 + 100.0 * omega;
+    for (double amp : {0.05, 0.1})
+      fits.push_back(fit(forced(b, omega, amp, true), omega, model_of(b, MeasuredMoment::holding)));
+  }
+  const double bq = pooled_quadratic_damping(fits);
+  EXPECT_NEAR(bq, b.drag, 0.01 * b.drag);
+  for (const auto& f : fits)
+    EXPECT_NEAR(f.damping - 8.0 / (3.0 * pi) * bq * f.omega * f.amplitude, 300.0 + 100.0 * f.omega,
+                0.01 * (300.0 + 100.0 * f.omega))
+        << f.omega;
+  // one amplitude per frequency: B and B_q cannot be told apart
+  std::vector<ForcedOscillationResult> single{fits[0], fits[2], fits[4]};
+  EXPECT_THROW(pooled_quadratic_damping(single), CalibrationError);
+}
+
 TEST(ForcedOscillation, UnusableRecordsAreRefused) {
   const Truth b;
   Series s = forced(b, 3.0, 0.05, true, 1);
