@@ -2,6 +2,7 @@
 // not built (the pair loop is compiled without it).
 #include "sph/scene/scene_context.hpp"
 #include "sph/waves/damping_zone_effect.hpp"
+#include "sph/waves/relaxation_zone_effect.hpp"
 
 namespace wec::sph {
 
@@ -29,6 +30,8 @@ Effects build_effects(const std::optional<input::Section>& effects, const SceneC
     out.particle_effects.push_back(build_damping_zone(*z, ctx));
   if (auto z = effects->section_if("damping_zone_upwave"))
     out.particle_effects.push_back(build_upwave_damping_zone(*z, ctx));
+  if (auto z = effects->section_if("wave_relaxation_zone"))
+    out.particle_effects.push_back(build_relaxation_zone(*z, ctx));
   return out;
 }
 
