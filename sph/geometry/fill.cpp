@@ -1,5 +1,6 @@
 #include "sph/geometry/fill.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -83,6 +84,48 @@ std::vector<Eigen::Vector3d> fill_fluid(const Shape& region, const std::vector<S
       if (s->sdf(p) < clearance) return;
     out.push_back(p);
   });
+  return out;
+}
+
+std::vector<Eigen::Vector2d> convex_polygon_layers(const std::vector<Eigen::Vector2d>& outline,
+                                                   double dp, int layers) {
+  if (!(dp > 0.0) || layers < 1)
+    throw ShapeError("convex_polygon_layers: dp and the layer count must be positive");
+  const std::size_t n = outline.size();
+  if (n < 3) throw ShapeError("convex_polygon_layers: a polygon needs 3 vertices");
+  auto cross = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() * b.y() - a.y() * b.x();
+  };
+  // inward unit normals of the sides i -> i+1 (left of a counter-clockwise side)
+  std::vector<Eigen::Vector2d> normal(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d e = outline[(i + 1) % n] - outline[i];
+    const Eigen::Vector2d f = outline[(i + 2) % n] - outline[(i + 1) % n];
+    if (!(e.norm() > 0.0) || !(cross(e, f) > 0.0))
+      throw ShapeError("convex_polygon_layers: the outline is not convex and counter-clockwise");
+    normal[i] = Eigen::Vector2d(-e.y(), e.x()) / e.norm();
+  }
+  std::vector<Eigen::Vector2d> out;
+  for (int k = 0; k < layers; ++k) {
+    const double d = (k + 0.5) * dp;
+    // vertex i of the offset polygon: where the offset sides i-1 and i meet
+    std::vector<Eigen::Vector2d> v(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Vector2d& a = normal[(i + n - 1) % n];
+      const Eigen::Vector2d& b = normal[i];
+      const double ra = a.dot(outline[i]) + d, rb = b.dot(outline[i]) + d;
+      const double det = a.x() * b.y() - a.y() * b.x();
+      v[i] = Eigen::Vector2d(ra * b.y() - rb * a.y(), a.x() * rb - b.x() * ra) / det;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Vector2d e = v[(i + 1) % n] - v[i];
+      const Eigen::Vector2d side = outline[(i + 1) % n] - outline[i];
+      if (!(e.dot(side) > 0.0))
+        throw ShapeError("convex_polygon_layers: the polygon is too thin for the layers");
+      const long m = std::max(1L, std::lround(e.norm() / dp));
+      for (long j = 0; j < m; ++j) out.push_back(v[i] + (j + 0.5) / static_cast<double>(m) * e);
+    }
+  }
   return out;
 }
 

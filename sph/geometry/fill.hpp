@@ -33,6 +33,15 @@ std::vector<Eigen::Vector3d> fill_shell(const Shape& shape, const Lattice& latti
 std::vector<Eigen::Vector3d> fill_fluid(const Shape& region, const std::vector<ShapePtr>& solids,
                                         const Lattice& lattice, double clearance = 0.0);
 
+// Boundary particles that follow the sides of a convex polygon (2D, counter-clockwise `outline`
+// in (x, z)) instead of the lattice's staircase: layer k = 0..layers-1 lies on the outline moved
+// inwards by (k + 1/2) dp, each side of it cut into round(length/dp) equal pieces with a particle
+// at the middle of each. A sloped side on the lattice is a staircase of flat steps, each of which
+// slams into the water on its own (docs/VALIDATION.md, wedge drop); these layers keep the slope.
+// Throws if the outline is not convex and counter-clockwise or is too thin for the layers.
+std::vector<Eigen::Vector2d> convex_polygon_layers(const std::vector<Eigen::Vector2d>& outline,
+                                                   double dp, int layers);
+
 // Number of boundary layers a DBC wall needs so that the kernel support 2h is covered.
 int boundary_layers(double h, double dp);
 

@@ -15,6 +15,18 @@ const char* scene_shape_names() {
   return "'float', 'wedge', 'sphere', 'cylinder'";
 }
 
+namespace {
+geometry::WedgeSection wedge_section(const Section& body, int dim) {
+  geometry::WedgeSection w;
+  const Eigen::Vector3d keel = scene_vector(body, "keel", dim);
+  w.keel = Eigen::Vector2d(keel.x(), keel.z());
+  w.deadrise = body.number("deadrise_deg", Range::open_closed(0.0, 89.0)) * M_PI / 180.0;
+  w.breadth = body.number("breadth", Range::positive());
+  w.side_height = body.number("side_height", 0.0, Range::non_negative());
+  return w;
+}
+}  // namespace
+
 geometry::ShapePtr build_scene_shape(const std::string& shape, const Section& body, int dim) {
   try {
     if (shape == "float") {
@@ -28,15 +40,11 @@ geometry::ShapePtr build_scene_shape(const std::string& shape, const Section& bo
       return geometry::float_body(f);
     }
     if (shape == "wedge") {
-      geometry::WedgeSection w;
-      const Eigen::Vector3d keel = scene_vector(body, "keel", dim);
-      w.keel = Eigen::Vector2d(keel.x(), keel.z());
-      w.deadrise = body.number("deadrise_deg", Range::open_closed(0.0, 89.0)) * M_PI / 180.0;
-      w.breadth = body.number("breadth", Range::positive());
-      w.side_height = body.number("side_height", 0.0, Range::non_negative());
+      const geometry::WedgeSection w = wedge_section(body, dim);
       if (dim == 2) return geometry::wedge(w);
       const double half = 0.5 * body.number("length", Range::positive());
-      return geometry::wedge(w, keel.y() - half, keel.y() + half);
+      const double y = scene_vector(body, "keel", dim).y();
+      return geometry::wedge(w, y - half, y + half);
     }
     if (shape == "sphere") {  // a disc in 2D
       return geometry::sphere(scene_vector(body, "centre", dim),
@@ -69,7 +77,27 @@ std::optional<BodyParticles> build_shape_particles(const std::string& shape, con
   const geometry::Lattice lattice = geometry::Lattice::centred(ctx.dim, ctx.dp);
   const long long layers =
       body.integer("layers", geometry::boundary_layers(ctx.h, ctx.dp), Range::closed(1, 100));
-  const auto points = geometry::fill_shell(*solid, lattice, static_cast<double>(layers) * ctx.dp);
+  std::vector<Eigen::Vector3d> points;
+  const std::string placement = body.string("particles", "lattice");
+  if (placement == "lattice") {
+    points = geometry::fill_shell(*solid, lattice, static_cast<double>(layers) * ctx.dp);
+  } else if (placement == "sides") {
+    // layers parallel to the sides of a 2D polygonal section (the wedge) instead of a staircase
+    if (shape != "wedge" || ctx.dim != 2)
+      body.fail("particles", "'sides' is implemented for the 2D wedge only");
+    if (body.string("motion", "fixed") == "hinge")
+      body.fail("particles", "'sides' is not implemented for a hinged body");
+    try {
+      const auto outline = wedge_section(body, ctx.dim).outline();
+      for (const auto& q :
+           geometry::convex_polygon_layers(outline, ctx.dp, static_cast<int>(layers)))
+        points.emplace_back(q.x(), 0.0, q.y());
+    } catch (const geometry::ShapeError& e) {
+      body.fail("particles", e.what());
+    }
+  } else {
+    body.fail("particles", "must be 'lattice' or 'sides'");
+  }
   if (points.empty()) body.fail("shape", "the solid holds no particle at this dp");
   BodyParticles out;
   const geometry::Aabb b = solid->bounds();

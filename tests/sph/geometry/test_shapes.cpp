@@ -1,6 +1,8 @@
 #include "sph/geometry/shapes.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -139,4 +141,45 @@ TEST(Shapes, FluidMinusSolids) {
   for (const auto& p : apart) EXPECT_GE(disc->sdf(p), 0.5 * dp);
   EXPECT_EQ(boundary_layers(1.2 * std::sqrt(2.0) * dp, dp), 4);
   EXPECT_THROW(fill_solid(*half_space(Vector3d::Zero(), Vector3d::UnitZ()), l), ShapeError);
+}
+
+TEST(Shapes, ConvexPolygonLayersFollowTheSides) {
+  // the Zhao wedge section: every particle of layer k lies (k + 1/2) dp inside the solid, the
+  // particles of the lowest layer are evenly spaced along the sloped side (no lattice staircase),
+  // and each layer holds about its length / dp particles
+  WedgeSection w;
+  w.keel = Vector2d(0.0, 0.02);
+  w.deadrise = M_PI / 6;
+  w.breadth = 0.5;
+  w.side_height = 0.3;
+  const double dp = 0.01;
+  const auto shape = wedge(w);
+  const auto points = convex_polygon_layers(w.outline(), dp, 3);
+  std::size_t at_depth[3] = {0, 0, 0};
+  for (const auto& q : points) {
+    const double depth = -shape->sdf(Vector3d(q.x(), 0.0, q.y()));
+    const double k = depth / dp - 0.5;
+    ASSERT_NEAR(k, std::round(k), 1e-9) << q.transpose();
+    ASSERT_GE(k, -1e-9);
+    ASSERT_LE(k, 2.0 + 1e-9);
+    ++at_depth[static_cast<int>(std::lround(k))];
+  }
+  const double perimeter = 2 * (0.25 / std::cos(w.deadrise)) + 2 * 0.3 + 0.5;
+  EXPECT_NEAR(at_depth[0] * dp, perimeter, 5 * dp);
+  EXPECT_GT(at_depth[0], at_depth[1]);  // the inner layers are shorter
+  EXPECT_GT(at_depth[1], at_depth[2]);
+  EXPECT_GT(at_depth[2] * dp, perimeter - 30 * dp);
+  // spacing along the right-hand sloped side of the outer layer: equal, within 5% of dp
+  std::vector<double> along;
+  for (const auto& q : points)
+    if (-shape->sdf(Vector3d(q.x(), 0.0, q.y())) < 0.6 * dp && q.x() > 0.02 && q.x() < 0.23 &&
+        q.y() < w.keel.y() + 0.2)  // not the top side
+      along.push_back(q.x() / std::cos(w.deadrise));
+  std::sort(along.begin(), along.end());
+  ASSERT_GT(along.size(), 10u);
+  for (std::size_t i = 1; i < along.size(); ++i)
+    EXPECT_NEAR(along[i] - along[i - 1], dp, 0.05 * dp);
+  EXPECT_THROW(convex_polygon_layers({Vector2d(0, 0), Vector2d(0, 1), Vector2d(1, 0)}, dp, 1),
+               ShapeError);                                              // clockwise
+  EXPECT_THROW(convex_polygon_layers(w.outline(), 0.1, 3), ShapeError);  // thinner than 3 layers
 }

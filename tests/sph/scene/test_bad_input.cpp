@@ -137,3 +137,21 @@ TEST(BadInput, MoreParticlesThanMaxParticles) {
   expect_located_error("max", replace(kScene, "max_particles = 100000", "max_particles = 500"), 5,
                        "domain.max_particles");
 }
+
+TEST(BadInput, SideParticlesOnlyForTheWedge) {
+  // particles = "sides" (layers along the sides of the 2D wedge) on a disc, an unknown value, and a
+  // wedge that works
+  const std::string box = "shape = \"box\"\nlower = [0.3, 0.0]\nupper = [0.4, 0.05]";
+  expect_located_error(
+      "sides_disc",
+      replace(kScene, box,
+              "shape = \"sphere\"\ncentre = [0.3, 0.1]\nradius = 0.03\nparticles = \"sides\""),
+      23, "particles");
+  const std::string wedge =
+      "shape = \"wedge\"\nkeel = [0.25, 0.1]\ndeadrise_deg = 30.0\nbreadth = 0.2\n"
+      "side_height = 0.1\nparticles = ";
+  expect_located_error("sides_word", replace(kScene, box, wedge + "\"staircase\""), 25,
+                       "particles");
+  const Outcome o = run_scene_text("sides_wedge", replace(kScene, box, wedge + "\"sides\""));
+  EXPECT_EQ(o.result.status, 0) << o.result.err;
+}
