@@ -18,7 +18,11 @@ function(wecsph_add_test_dir dir)
                                                  WECSPH_SHARED_DIR="${WECSPH_SHARED_DIR}"
                                                  WECSPH_WEC_EXE="$<TARGET_FILE:wec>")
   add_dependencies(test_${dir} wec)
-  gtest_discover_tests(test_${dir} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${dir} TIMEOUT 1500
+  set(timeout 1500)
+  if(dir STREQUAL "validation")
+    set(timeout 3600)  # fine-resolution runs: 20-60 min single-threaded on the shared machine
+  endif()
+  gtest_discover_tests(test_${dir} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${dir} TIMEOUT ${timeout}
                        WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endfunction()
 wecsph_add_test_dir(sph wecsph::sph)

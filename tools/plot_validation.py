@@ -6,7 +6,8 @@
       (Goda & Suzuki 1976) reflection coefficient from the first two gauges given by --pair.
   plot_validation.py decay RUN_DIR... [--t0 --t1 --label ... --out fig.png]
       natural period and damping of float.theta: least-squares damped-sinusoid fit (+ zero crossings)
-  plot_validation.py zhao RUN_DIR [--out fig.png]     wedge V(t), force on 0.2 m vs the Zhao 1996 data
+  plot_validation.py zhao RUN_DIR... [--label ... --out fig.png]
+      wedge V(t), force on 0.2 m vs the Zhao 1996 data (measured and the paper's 2-D nonlinear)
 Prints one line per number; writes a PNG if --out is given.
 """
 import argparse
@@ -153,12 +154,6 @@ def decay(a):
 
 
 def zhao(a):
-    s = series(a.run)
-    t, v, f = s["time"], -s["wedge.velocity"], s["wedge.force_fluid"]
-    pos = s["wedge.position"]
-    # t = 0 when the keel reaches z = 0: it starts at keel_z0
-    t_contact = np.interp(a.keel_z0, -pos, t)  # keel z = keel_z0 + position reaches 0
-    tm = (t - t_contact) * 1e3
     # the header line follows '#' comment lines (genfromtxt's names=True would read a comment)
     with open(os.path.join(a.shared, "validation", "wedge_zhao1996_drop_30deg.csv")) as fh:
         lines = [ln.strip() for ln in fh if ln.strip() and not ln.startswith("#")]
@@ -169,30 +164,45 @@ def zhao(a):
         r = [x for x in rows if x["kind"] == kind]
         return np.rec.fromarrays([np.array([num(x[c]) for x in r]) for c in cols[1:5]], names=cols[1:5])
     frc, vel = table("force"), table("velocity")
-    f_sec = 0.2 * f
-    for row in frc:
-        if 0 < row["t_ms"] < 14.0:
-            fs = np.interp(row["t_ms"], tm, f_sec)
-            print(f"t = {row['t_ms']:5.1f} ms: F(0.2 m) SPH {fs:7.0f} N, measured {row['F_meas_N']:6.0f} N "
-                  f"({(fs / row['F_meas_N'] - 1) * 100:+.0f}%)")
-    for row in vel:
-        if 0 < row["t_ms"] <= 25.0 and row["t_ms"] <= tm[-1]:
-            vs = np.interp(row["t_ms"], tm, v)
-            print(f"t = {row['t_ms']:5.1f} ms: V SPH {vs:.3f} m/s, measured {row['V_m_s']:.3f} ({(vs / row['V_m_s'] - 1) * 100:+.1f}%)")
+    curves = []
+    for run in a.run:
+        s = series(run)
+        t, v, f = s["time"], -s["wedge.velocity"], s["wedge.force_fluid"]
+        # t = 0 when the keel reaches z = 0: it starts at keel_z0
+        t_contact = np.interp(a.keel_z0, -s["wedge.position"], t)
+        tm = (t - t_contact) * 1e3
+        f_sec = 0.2 * f
+        print(f"{run}: keel contact at t = {t_contact * 1e3:.3f} ms of the run")
+        for row in frc:
+            if 0 < row["t_ms"] < 14.0:
+                fs = np.interp(row["t_ms"], tm, f_sec)
+                print(f"t = {row['t_ms']:5.1f} ms: F(0.2 m) SPH {fs:7.0f} N, measured {row['F_meas_N']:6.0f} N "
+                      f"({(fs / row['F_meas_N'] - 1) * 100:+.0f}%), 2-D nonlinear {row['F_nonlinear_N']:6.0f} N "
+                      f"({(fs / row['F_nonlinear_N'] - 1) * 100:+.0f}%)")
+        for row in vel:
+            if 0 < row["t_ms"] <= 25.0 and row["t_ms"] <= tm[-1]:
+                vs = np.interp(row["t_ms"], tm, v)
+                print(f"t = {row['t_ms']:5.1f} ms: V SPH {vs:.3f} m/s, measured {row['V_m_s']:.3f} ({(vs / row['V_m_s'] - 1) * 100:+.1f}%)")
+        curves.append((tm, f_sec, v))
     if a.out:
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
-        fig, ax = plt.subplots(2, 1, figsize=(6, 5), sharex=True)
-        ax[0].plot(tm, f_sec, label="SPH x 0.2 m")
-        ax[0].plot(frc["t_ms"], frc["F_meas_N"], "o", label="Zhao et al. 1996 (measured)")
-        ax[0].set_ylabel("F (N)")
-        ax[0].legend()
-        ax[1].plot(tm, v)
-        ax[1].plot(vel["t_ms"], vel["V_m_s"], "o")
+        fig, ax = plt.subplots(2, 1, figsize=(6.5, 6), sharex=True)
+        labels = a.label or [os.path.basename(os.path.normpath(r)) for r in a.run]
+        for (tm, f_sec, v), lab in zip(curves, labels):
+            ax[0].plot(tm, f_sec, label="SPH x 0.2 m, " + lab)
+            ax[1].plot(tm, v, label=lab)
+        ax[0].plot(frc["t_ms"], frc["F_meas_N"], "ko", label="Zhao et al. 1996, measured")
+        ax[0].plot(frc["t_ms"], frc["F_nonlinear_N"], "k--", label="Zhao et al. 1996, 2-D nonlinear")
+        ax[0].axvline(14.0, color="0.6", lw=0.8)
+        ax[0].set_ylabel("F on 0.2 m (N)")
+        ax[0].legend(fontsize=7)
+        ax[1].plot(vel["t_ms"], vel["V_m_s"], "ko", label="measured")
         ax[1].set_ylabel("V (m/s)")
         ax[1].set_xlabel("t after keel contact (ms)")
-        ax[1].set_xlim(-2, 26)
+        ax[1].set_xlim(-3, 26)
+        ax[1].legend(fontsize=7)
         fig.tight_layout()
         fig.savefig(a.out, dpi=120)
 
@@ -217,7 +227,8 @@ def main():
     d.add_argument("--equilibrium", type=float, default=None, help="also print the drift about it")
     d.add_argument("--out")
     z = sub.add_parser("zhao")
-    z.add_argument("run")
+    z.add_argument("run", nargs="+")
+    z.add_argument("--label", nargs="+", default=None, help="legend labels, one per run")
     z.add_argument("--keel-z0", type=float, default=0.02, help="initial keel height above the water (m)")
     z.add_argument("--shared", default=os.path.join(os.path.dirname(__file__), "..", "..", "shared"))
     z.add_argument("--out")
