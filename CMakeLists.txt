@@ -17,6 +17,7 @@ option(WECSPH_TESTS "Build the test suite" ON)
 # Dependencies: Debian packages only, nothing downloaded or vendored.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Threads REQUIRED)  # std::thread (calibration runs SPH jobs side by side)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)

@@ -136,6 +136,7 @@ CalibrationPlan read_calibration_plan(const std::string& file,
   const Section sph = root.section("sph");
   plan.dp = sph.number("dp", Range::positive());
   plan.threads = static_cast<int>(sph.integer("threads", 0, Range::closed(0, 1024)));
+  plan.jobs = static_cast<int>(sph.integer("jobs", 1, Range::closed(1, 1024)));
   plan.same_commit = sph.boolean("same_commit", false);
   plan.scene_edits = string_list(sph, "set");
 

@@ -43,6 +43,7 @@ struct CalibrationPlan {
   std::string runs_directory;             // one folder per run: <runs>/<name>/run.h5
   double dp = 0.0;                        // m: every run must have this particle spacing
   int threads = 0;                        // for the SPH runs; 0 = the solver's default
+  int jobs = 1;                           // SPH runs made side by side (separate processes)
   bool same_commit = false;              // reuse only runs of this exact commit (else same version)
   std::vector<std::string> scene_edits;  // [sph] set: scene edits applied to every run first
   bool allow_incomplete = false;  // accept fewer runs than the minimum (tests, drafts)

@@ -1,10 +1,15 @@
 #include "calibration/run_store.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <ostream>
 #include <sstream>
+#include <thread>
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -105,16 +110,49 @@ std::string run_scene_file(const CalibrationPlan& plan, const PlannedRun& run) {
 
 std::vector<ObtainedRun> obtain_runs(const CalibrationPlan& plan, const RunLauncher& launcher,
                                      const std::string& code_version, std::ostream& log) {
-  std::vector<ObtainedRun> out;
-  for (const auto& run : plan.runs) {
-    ObtainedRun o;
-    o.planned = &run;
-    o.directory = (fs::path(plan.runs_directory) / run.name).string();
-    o.record =
-        obtain_run(fmt::format("'{}' ({})", run.name, run.where), run_scene_file(plan, run),
-                   o.directory, plan.dp, plan.same_commit, launcher, code_version, log, &o.reused);
-    out.push_back(std::move(o));
-  }
+  std::vector<ObtainedRun> out(plan.runs.size());
+  std::vector<std::string> scenes;  // derived scene files written here, before any job starts
+  for (const auto& run : plan.runs) scenes.push_back(run_scene_file(plan, run));
+  // each missing run is its own process (wec run), so plan.jobs of them go side by side; the
+  // log is shared, one message at a time; the first failure in plan order is rethrown
+  std::mutex log_mutex;
+  std::atomic<std::size_t> next{0};
+  std::vector<std::exception_ptr> errors(plan.runs.size());
+  auto work = [&] {
+    for (std::size_t i = next++; i < plan.runs.size(); i = next++) {
+      const auto& run = plan.runs[i];
+      ObtainedRun& o = out[i];
+      o.planned = &run;
+      o.directory = (fs::path(plan.runs_directory) / run.name).string();
+      std::ostringstream msg;
+      auto say = [&] {
+        const std::lock_guard lock(log_mutex);
+        log << msg.str() << std::flush;
+        msg.str("");
+      };
+      const RunLauncher logged_launcher =
+          launcher ? RunLauncher([&](const std::string& scene, const std::string& dir) {
+            say();  // "running ..." before the run, not after it
+            launcher(scene, dir);
+          })
+                   : RunLauncher{};
+      try {
+        o.record =
+            obtain_run(fmt::format("'{}' ({})", run.name, run.where), scenes[i], o.directory,
+                       plan.dp, plan.same_commit, logged_launcher, code_version, msg, &o.reused);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+      say();
+    }
+  };
+  const std::size_t jobs = std::clamp<std::size_t>(plan.jobs, 1, plan.runs.size() + 1);
+  std::vector<std::thread> pool;
+  for (std::size_t j = 1; j < jobs; ++j) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
   return out;
 }
 

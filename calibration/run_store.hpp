@@ -44,7 +44,9 @@ RunRecord obtain_run(const std::string& label, const std::string& scene_file,
 std::string run_scene_file(const CalibrationPlan& plan, const PlannedRun& run);
 
 // Every run of the plan, in plan order. `launcher` may be empty: then a missing run is an error.
-// Throws CalibrationError naming the run and what to do.
+// Up to plan.jobs missing runs are made at the same time (the launcher must allow concurrent
+// calls: `wec run` child processes do). Throws CalibrationError naming the run and what to do
+// (the first failing run in plan order, after every started run has finished).
 std::vector<ObtainedRun> obtain_runs(const CalibrationPlan& plan, const RunLauncher& launcher,
                                      const std::string& code_version, std::ostream& log);
 

@@ -1,7 +1,11 @@
 #include "calibration/calibrate.hpp"
 
+#include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <sstream>
+#include <thread>
 
 #include <gtest/gtest.h>
 #include <toml++/toml.h>
@@ -141,6 +145,56 @@ TEST(Calibrate, MismatchedOrMissingRunsAreClearErrors) {
                   plan, [](const std::string&, const std::string&) {}, truth.version, log);
             }).find("without writing"),
             std::string::npos);
+}
+
+TEST(Calibrate, MissingRunsAreMadeSideBySideWithJobs) {
+  TempDir dir("calibrate_jobs");
+  const synthetic::Truth truth;
+  synthetic::write_synthetic_calibration(dir.str(), truth);
+  CalibrationPlan plan = read_calibration_plan(dir.file("plan.toml"), {"sph.jobs=3"});
+  ASSERT_EQ(plan.jobs, 3);
+  // four runs missing: a launcher that takes a while puts each back from a saved copy
+  const std::vector<std::string> missing{"decay_60", "decay_150", "forced_T190_a120", "fixed_T250"};
+  for (const auto& name : missing) {
+    std::filesystem::copy_file(dir.file("runs/" + name + "/run.h5"), dir.file(name + ".h5"));
+    std::filesystem::remove_all(dir.file("runs/" + name));
+  }
+  std::atomic<int> running{0}, most{0}, launched{0};
+  const RunLauncher slow = [&](const std::string&, const std::string& out) {
+    const int now = ++running;
+    for (int seen = most; now > seen && !most.compare_exchange_weak(seen, now);) {
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    const std::string name = std::filesystem::path(out).filename().string();
+    std::filesystem::create_directories(out);
+    std::filesystem::copy_file(dir.file(name + ".h5"), out + "/run.h5");
+    ++launched;
+    --running;
+  };
+  std::ostringstream log;
+  const auto runs = obtain_runs(plan, slow, truth.version, log);
+  EXPECT_EQ(launched, 4);
+  EXPECT_GE(most, 2) << "no two runs were made at the same time";
+  EXPECT_LE(most, 3);
+  ASSERT_EQ(runs.size(), plan.runs.size());
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    EXPECT_EQ(runs[i].planned, &plan.runs[i]);  // plan order kept
+    const bool made = std::find(missing.begin(), missing.end(), plan.runs[i].name) != missing.end();
+    EXPECT_EQ(runs[i].reused, !made) << plan.runs[i].name;
+  }
+  // a failing run is reported (the first in plan order) after the others have finished
+  for (const auto& name : missing) std::filesystem::remove_all(dir.file("runs/" + name));
+  launched = 0;
+  const RunLauncher fails_on_forced = [&](const std::string& scene, const std::string& out) {
+    if (scene.find("forced_T190_a120") != std::string::npos)
+      throw CalibrationError("SPH run failed on purpose");
+    slow(scene, out);
+  };
+  EXPECT_NE(message_of([&] {
+              obtain_runs(plan, fails_on_forced, truth.version, log);
+            }).find("failed on purpose"),
+            std::string::npos);
+  EXPECT_EQ(launched, 3);
 }
 
 TEST(Calibrate, PoorFitsAndNegativeDampingAreReported) {

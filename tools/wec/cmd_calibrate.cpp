@@ -30,6 +30,7 @@ struct CalibrateOptions {
   bool no_run = false;
   bool accept_poor = false;
   int threads = 0;
+  int jobs = 0;
 };
 
 std::string read_text(const std::string& file) {
@@ -42,7 +43,8 @@ std::string read_text(const std::string& file) {
 int calibrate(const CalibrateOptions& o) {
   // the same text `wec run` stores in run.h5, so same_commit compares like with like
   const std::string version = wec::version_string();
-  const calibration::CalibrationPlan plan = calibration::read_calibration_plan(o.plan, o.overrides);
+  calibration::CalibrationPlan plan = calibration::read_calibration_plan(o.plan, o.overrides);
+  if (o.jobs > 0) plan.jobs = o.jobs;
   // the starting device, with the plan's edits (e.g. the SPH tank's water depth)
   const rom::Device device = rom::read_device_file(plan.device, plan.device_edits);
   std::cout << fmt::format("wec calibrate {}: {} runs at dp = {} m in {}\n", o.plan,
@@ -96,6 +98,10 @@ void register_calibration_commands(CLI::App& app) {
   cmd->add_flag("--accept-poor", opts->accept_poor,
                 "write the device file even when fits are poor (listed in its provenance)");
   cmd->add_option("--threads", opts->threads, "threads for the SPH runs (default: the plan's)");
+  cmd->add_option("--jobs", opts->jobs,
+                  "SPH runs made side by side, each its own process (default: the plan's "
+                  "sph.jobs, else 1)")
+      ->check(CLI::Range(1, 1024));
   cmd->callback([opts] {
     int rc = 0;
     try {
