@@ -23,7 +23,10 @@ TEST(ShippedPlans, TwoDimensionalPlansReadAndTheirScenesLoad) {
   TempDir dir("shipped_plans");
   for (const char* name : {"wavestar_2d_coarse.plan.toml", "wavestar_2d.plan.toml"}) {
     const CalibrationPlan plan = read_in(name, dir);
-    EXPECT_GE(plan.of_kind(RunKind::free_decay).size(), 2u) << name;
+    // B_q from two or more free decays, or (the coarse plan) from the forced runs' amplitudes
+    if (plan.quadratic_damping == QuadraticDampingSource::free_decay) {
+      EXPECT_GE(plan.of_kind(RunKind::free_decay).size(), 2u) << name;
+    }
     for (const auto& run : plan.runs) {
       const std::string scene = run_scene_file(plan, run);
       EXPECT_NO_THROW({
@@ -36,6 +39,7 @@ TEST(ShippedPlans, TwoDimensionalPlansReadAndTheirScenesLoad) {
   // the full 2D plan meets the minimum without allow_incomplete
   const CalibrationPlan full = read_in("wavestar_2d.plan.toml", dir);
   EXPECT_FALSE(full.allow_incomplete);
+  EXPECT_EQ(full.quadratic_damping, QuadraticDampingSource::free_decay);
   EXPECT_EQ(full.of_kind(RunKind::forced).size(), 10u);
   EXPECT_EQ(full.of_kind(RunKind::fixed).size(), 5u);
 }

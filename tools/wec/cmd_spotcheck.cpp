@@ -61,21 +61,30 @@ const toml::table* named(const toml::table& root, const std::string& array,
   return nullptr;
 }
 
+// The scene's wave maker: a relaxation zone ([effects.wave_relaxation_zone]) or else the piston
+// paddle body named --paddle.
+const toml::table* relaxation_zone(const toml::table& scene) {
+  return scene["effects"]["wave_relaxation_zone"].as_table();
+}
+
 // When the incident wave has reached the float and the float's start-up transient has had two
-// periods to settle: paddle ramp + travel at the group velocity + 2 T. 0 when the scene does not
-// say where the paddle and the float are.
+// periods to settle: wave-maker ramp + travel at the group velocity + 2 T. 0 when the scene does
+// not say where the wave maker and the float are.
 double steady_from(const toml::table& scene, const SpotcheckOptions& o, double depth, double g) {
-  const auto* paddle = named(scene, "bodies", o.paddle);
   const auto* body = named(scene, "bodies", o.float_body);
-  if (!paddle || !body) return 0.0;
-  const double x_paddle = (*paddle)["upper"][0].value_or(0.0);
-  const double x_float = (*body)["sphere_centre"][0].value_or(x_paddle);
-  const double ramp = (*paddle)["prescribed"]["ramp_periods"].value_or(0.0) * o.T;
+  const auto* zone = relaxation_zone(scene);
+  const auto* paddle = named(scene, "bodies", o.paddle);
+  if (!body || (!zone && !paddle)) return 0.0;
+  const double x_maker = zone ? (*zone)["end"].value_or(0.0) : (*paddle)["upper"][0].value_or(0.0);
+  const double x_float = (*body)["sphere_centre"][0].value_or(x_maker);
+  const double ramp = (zone ? (*zone)["ramp_periods"].value_or(2.0)
+                            : (*paddle)["prescribed"]["ramp_periods"].value_or(0.0)) *
+                      o.T;
   const double omega = 2 * std::numbers::pi / o.T;
   const double k = waves::wavenumber(omega, depth, g);
   const double kh = k * depth;
   const double cg = 0.5 * omega / k * (1 + 2 * kh / std::sinh(2 * kh));
-  return ramp + std::max(0.0, x_float - x_paddle) / cg + 2 * o.T;
+  return ramp + std::max(0.0, x_float - x_maker) / cg + 2 * o.T;
 }
 
 std::string find_plot_tool() {
@@ -144,12 +153,16 @@ int spotcheck(const SpotcheckOptions& o) {
   };
   std::vector<Point> points;
   double steady = 0.0;
+  const toml::table source_scene = toml::parse_file(o.scene);
   for (double f : o.factors) {
     const double C = opt.C_opt * f;
     std::vector<std::string> edits = o.scene_sets;
     edits.push_back(fmt::format("bodies.{}.pto.C={:.6g}", o.float_body, C));
-    edits.push_back(fmt::format("bodies.{}.prescribed.H={:g}", o.paddle, o.H));
-    edits.push_back(fmt::format("bodies.{}.prescribed.T={:g}", o.paddle, o.T));
+    const std::string maker = relaxation_zone(source_scene)
+                                  ? std::string("effects.wave_relaxation_zone")
+                                  : fmt::format("bodies.{}.prescribed", o.paddle);
+    edits.push_back(fmt::format("{}.H={:g}", maker, o.H));
+    edits.push_back(fmt::format("{}.T={:g}", maker, o.T));
     if (o.end_time > 0) edits.push_back(fmt::format("time.end={:g}", o.end_time));
     const std::string tag = fmt::format("C{:.4g}", C);
     const std::string scene_file = (fs::path(runs) / "scenes" / (tag + ".toml")).string();
@@ -290,8 +303,8 @@ void register_spotcheck_commands(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   c->add_option("--scene", o->scene,
-                "SPH scene: a hinged float with a linear PTO in a piston-paddle wave tank "
-                "(e.g. cases/wavestar_pto_2d.toml)")
+                "SPH scene: a hinged float with a linear PTO in a wave tank, waves from a piston "
+                "paddle or a relaxation zone (e.g. cases/wavestar_pto_relax_2d.toml)")
       ->required()
       ->check(CLI::ExistingFile);
   c->add_option("--wave", o->wave, "wave kind (regular only)")->capture_default_str();
@@ -309,7 +322,8 @@ void register_spotcheck_commands(CLI::App& app) {
   c->add_option("--periods", o->periods, "wave periods averaged at the end of each SPH record")
       ->capture_default_str();
   c->add_option("--float", o->float_body, "the scene's PTO body")->capture_default_str();
-  c->add_option("--paddle", o->paddle, "the scene's wave paddle")->capture_default_str();
+  c->add_option("--paddle", o->paddle, "the scene's wave paddle (scenes without a relaxation zone)")
+      ->capture_default_str();
   c->add_option("--out", o->out, "result folder (spotcheck.json, spotcheck.png)")
       ->capture_default_str();
   c->add_option("--runs", o->runs, "SPH run folders (default OUT/runs); matching runs are reused");
