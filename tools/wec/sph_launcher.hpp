@@ -18,8 +18,12 @@ namespace wec::cli {
 
 inline std::string own_executable() {
   std::error_code ec;
-  const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
-  return ec ? std::string("wec") : p.string();
+  std::string p = std::filesystem::read_symlink("/proc/self/exe", ec).string();
+  if (ec) return "wec";
+  // rebuilt while running: the link names the old, unlinked file; the new one is at that path
+  const std::string deleted = " (deleted)";
+  if (p.size() > deleted.size() && p.ends_with(deleted)) p.resize(p.size() - deleted.size());
+  return p;
 }
 
 // Throws CalibrationError when the run fails. `extra` is appended to the command line.
