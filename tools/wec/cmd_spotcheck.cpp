@@ -30,6 +30,7 @@
 #include "tools/wec/commands.hpp"
 #include "tools/wec/json.hpp"
 #include "tools/wec/sph_launcher.hpp"
+#include "tools/wec/wave_maker.hpp"
 
 namespace wec::cli {
 
@@ -59,12 +60,6 @@ const toml::table* named(const toml::table& root, const std::string& array,
       if (const auto* t = n.as_table())
         if ((*t)["name"].value_or(std::string()) == name) return t;
   return nullptr;
-}
-
-// The scene's wave maker: a relaxation zone ([effects.wave_relaxation_zone]) or else the piston
-// paddle body named --paddle.
-const toml::table* relaxation_zone(const toml::table& scene) {
-  return scene["effects"]["wave_relaxation_zone"].as_table();
 }
 
 // When the incident wave has reached the float and the float's start-up transient has had two
@@ -158,11 +153,7 @@ int spotcheck(const SpotcheckOptions& o) {
     const double C = opt.C_opt * f;
     std::vector<std::string> edits = o.scene_sets;
     edits.push_back(fmt::format("bodies.{}.pto.C={:.6g}", o.float_body, C));
-    const std::string maker = relaxation_zone(source_scene)
-                                  ? std::string("effects.wave_relaxation_zone")
-                                  : fmt::format("bodies.{}.prescribed", o.paddle);
-    edits.push_back(fmt::format("{}.H={:g}", maker, o.H));
-    edits.push_back(fmt::format("{}.T={:g}", maker, o.T));
+    for (auto& e : wave_maker_edits(source_scene, o.paddle, o.H, o.T)) edits.push_back(e);
     if (o.end_time > 0) edits.push_back(fmt::format("time.end={:g}", o.end_time));
     const std::string tag = fmt::format("C{:.4g}", C);
     const std::string scene_file = (fs::path(runs) / "scenes" / (tag + ".toml")).string();

@@ -36,6 +36,7 @@
 #include "sph/version.hpp"
 #include "tools/wec/commands.hpp"
 #include "tools/wec/sph_launcher.hpp"
+#include "tools/wec/wave_maker.hpp"
 
 namespace wec::cli {
 
@@ -246,11 +247,11 @@ int study_accuracy(const StudyOptions& o) {
       decay.push_back(l);
       fmt::print("  decay dp {:g} m: damped period {:.4f} s\n", dp, l.value);
     }
+    const toml::table wave_scene = toml::parse_file(o.wave_scene);
     for (double dp : dps) {
       std::vector<std::string> e = o.wave_sets;
       e.push_back(fmt::format("domain.dp={:g}", dp));
-      e.push_back(fmt::format("bodies.{}.prescribed.H={:g}", o.paddle, o.H));
-      e.push_back(fmt::format("bodies.{}.prescribed.T={:g}", o.paddle, o.T));
+      for (auto& m : wave_maker_edits(wave_scene, o.paddle, o.H, o.T)) e.push_back(m);
       e.push_back(fmt::format("time.end={:g}", o.wave_end));
       Level l;
       const RunRecord rec = obtain(o, runs, "wave_" + dp_tag(dp), o.wave_scene, e, dp, l);
@@ -304,9 +305,9 @@ int study_accuracy(const StudyOptions& o) {
     table("damped period", decay, T_theory, "s", "linear theory");
     md << "### Wave height at the float position\n\n"
        << fmt::format(
-              "Scene `{}` (no float), paddle H = {:g} m, T = {:g} s, {:g} s; height = 2 × the "
-              "first harmonic of `{}` over the last {} periods. Theory: the paddle's target "
-              "height (linear wavemaker theory).\n\n",
+              "Scene `{}` (no float), wave maker H = {:g} m, T = {:g} s, {:g} s; height = 2 × "
+              "the first harmonic of `{}` over the last {} periods. Theory: the wave maker's "
+              "target height.\n\n",
               o.wave_scene, o.H, o.T, o.wave_end, o.gauge, o.periods);
     table("wave height", wave, o.H, "m", "target");
   }

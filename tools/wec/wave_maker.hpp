@@ -1,0 +1,25 @@
+#pragma once
+// The wave maker of a scene, for the commands that set a scene's wave (spotcheck, study): a
+// relaxation zone ([effects.wave_relaxation_zone]) when the scene has one, else the piston paddle
+// body named `paddle`.
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+namespace wec::cli {
+
+inline const toml::table* relaxation_zone(const toml::table& scene) {
+  return scene["effects"]["wave_relaxation_zone"].as_table();
+}
+
+// Scene edits that make the wave maker produce H, T.
+inline std::vector<std::string> wave_maker_edits(const toml::table& scene,
+                                                 const std::string& paddle, double H, double T) {
+  const std::string maker = relaxation_zone(scene) ? std::string("effects.wave_relaxation_zone")
+                                                   : fmt::format("bodies.{}.prescribed", paddle);
+  return {fmt::format("{}.H={:g}", maker, H), fmt::format("{}.T={:g}", maker, T)};
+}
+
+}  // namespace wec::cli
