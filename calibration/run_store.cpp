@@ -114,12 +114,14 @@ std::vector<ObtainedRun> obtain_runs(const CalibrationPlan& plan, const RunLaunc
   std::vector<std::string> scenes;  // derived scene files written here, before any job starts
   for (const auto& run : plan.runs) scenes.push_back(run_scene_file(plan, run));
   // each missing run is its own process (wec run), so plan.jobs of them go side by side; the
-  // log is shared, one message at a time; the first failure in plan order is rethrown
+  // log is shared, one message at a time. After a failure no further run is started (a plan
+  // error must not cost hours of SPH first); the first failure in plan order is rethrown.
   std::mutex log_mutex;
   std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
   std::vector<std::exception_ptr> errors(plan.runs.size());
   auto work = [&] {
-    for (std::size_t i = next++; i < plan.runs.size(); i = next++) {
+    for (std::size_t i = next++; i < plan.runs.size() && !failed; i = next++) {
       const auto& run = plan.runs[i];
       ObtainedRun& o = out[i];
       o.planned = &run;
@@ -142,6 +144,7 @@ std::vector<ObtainedRun> obtain_runs(const CalibrationPlan& plan, const RunLaunc
                        plan.dp, plan.same_commit, logged_launcher, code_version, msg, &o.reused);
       } catch (...) {
         errors[i] = std::current_exception();
+        failed = true;
       }
       say();
     }

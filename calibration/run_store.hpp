@@ -45,8 +45,9 @@ std::string run_scene_file(const CalibrationPlan& plan, const PlannedRun& run);
 
 // Every run of the plan, in plan order. `launcher` may be empty: then a missing run is an error.
 // Up to plan.jobs missing runs are made at the same time (the launcher must allow concurrent
-// calls: `wec run` child processes do). Throws CalibrationError naming the run and what to do
-// (the first failing run in plan order, after every started run has finished).
+// calls: `wec run` child processes do). After a failure no further run is started. Throws
+// CalibrationError naming the run and what to do (the first failing run in plan order, after
+// every started run has finished).
 std::vector<ObtainedRun> obtain_runs(const CalibrationPlan& plan, const RunLauncher& launcher,
                                      const std::string& code_version, std::ostream& log);
 

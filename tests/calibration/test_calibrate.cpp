@@ -182,8 +182,9 @@ TEST(Calibrate, MissingRunsAreMadeSideBySideWithJobs) {
     const bool made = std::find(missing.begin(), missing.end(), plan.runs[i].name) != missing.end();
     EXPECT_EQ(runs[i].reused, !made) << plan.runs[i].name;
   }
-  // a failing run is reported (the first in plan order) after the others have finished
+  // a failing run is reported, and no run after it is started (one job: deterministic order)
   for (const auto& name : missing) std::filesystem::remove_all(dir.file("runs/" + name));
+  plan.jobs = 1;
   launched = 0;
   const RunLauncher fails_on_forced = [&](const std::string& scene, const std::string& out) {
     if (scene.find("forced_T190_a120") != std::string::npos)
@@ -194,7 +195,8 @@ TEST(Calibrate, MissingRunsAreMadeSideBySideWithJobs) {
               obtain_runs(plan, fails_on_forced, truth.version, log);
             }).find("failed on purpose"),
             std::string::npos);
-  EXPECT_EQ(launched, 3);
+  EXPECT_EQ(launched, 2);  // the two decays before it; fixed_T250 after it was not started
+  EXPECT_FALSE(std::filesystem::exists(dir.file("runs/fixed_T250/run.h5")));
 }
 
 TEST(Calibrate, PoorFitsAndNegativeDampingAreReported) {
