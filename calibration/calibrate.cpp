@@ -211,14 +211,10 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const std::vector<Obtai
       decays.empty()
           ? "no free decays in the plan"
           : fmt::format(
-                "SPH free decay, whole-trajectory least squares ({}) of (I + I_a) ψ'' = M_hs(ψ) − "
-                "B ψ' − "
-                "B_q ψ'|ψ'|, θ = Δ + ψ, with the ROM's hydrostatics: B_q = {:.6g}, and at the "
-                "natural "
-                "frequency "
-                "I_a = {:.6g} kg·m², B = {:.6g} N·m·s/rad, natural period {:.4f} s, damping ratio "
-                "{:.4f}; "
-                "runs: {}",
+                "SPH free decay, whole-trajectory least squares ({}) of (I + I_a) ψ'' = "
+                "M_hs(ψ) − B ψ' − B_q ψ'|ψ'|, θ = Δ + ψ, with the ROM's hydrostatics: "
+                "B_q = {:.6g}, and at the natural frequency I_a = {:.6g} kg·m², "
+                "B = {:.6g} N·m·s/rad, natural period {:.4f} s, damping ratio {:.4f}; runs: {}",
                 res.decay.algorithm, res.decay.parameters.quadratic_damping,
                 res.decay.parameters.added_inertia, res.decay.parameters.linear_damping,
                 res.decay.natural_period, res.decay.damping_ratio, join(decay_lines, ", "));
