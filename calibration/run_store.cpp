@@ -149,7 +149,8 @@ std::vector<ObtainedRun> obtain_runs(const CalibrationPlan& plan, const RunLaunc
       say();
     }
   };
-  const std::size_t jobs = std::clamp<std::size_t>(plan.jobs, 1, plan.runs.size() + 1);
+  const std::size_t jobs =
+      std::min<std::size_t>(std::max(plan.jobs, 1), std::max<std::size_t>(plan.runs.size(), 1));
   std::vector<std::thread> pool;
   for (std::size_t j = 1; j < jobs; ++j) pool.emplace_back(work);
   work();

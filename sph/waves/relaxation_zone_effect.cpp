@@ -26,7 +26,9 @@ std::unique_ptr<ParticleEffect> build_relaxation_zone(const input::Section& s,
   z.wave.g = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
   z.z_still = s.number("still_water_level", 0.0);
   z.x_ref = s.number("x_ref", z.x_end);
-  z.ramp_time = s.number("ramp_periods", 2.0, Range::non_negative()) * z.wave.T;
+  z.ramp_time =
+      s.number("ramp_periods", relaxation_zone_default_ramp_periods, Range::non_negative()) *
+      z.wave.T;
   try {
     waves::check_breaking(z.wave.H, z.wave.T, z.wave.depth, s.boolean("allow_breaking", false),
                           z.wave.g);

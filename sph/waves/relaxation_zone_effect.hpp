@@ -15,6 +15,9 @@ namespace wec::sph {
 
 struct SceneContext;
 
+// ramp_periods when the scene does not say (tools that predict when the wave is steady use it too)
+inline constexpr double relaxation_zone_default_ramp_periods = 2.0;
+
 class RelaxationZoneEffect final : public ParticleEffect {
  public:
   explicit RelaxationZoneEffect(RelaxationZone zone) : zone_(std::move(zone)) {}
