@@ -26,6 +26,8 @@
 #include "rom/power.hpp"
 #include "sph/input/parameter_dictionary.hpp"
 #include "sph/version.hpp"
+#include "sph/waves/piston_wavemaker.hpp"
+#include "sph/waves/relaxation_zone_effect.hpp"
 #include "sph/waves/wave_theory.hpp"
 #include "tools/wec/commands.hpp"
 #include "tools/wec/json.hpp"
@@ -72,9 +74,12 @@ double steady_from(const toml::table& scene, const SpotcheckOptions& o, double d
   if (!body || (!zone && !paddle)) return 0.0;
   const double x_maker = zone ? (*zone)["end"].value_or(0.0) : (*paddle)["upper"][0].value_or(0.0);
   const double x_float = (*body)["sphere_centre"][0].value_or(x_maker);
-  const double ramp = (zone ? (*zone)["ramp_periods"].value_or(2.0)
-                            : (*paddle)["prescribed"]["ramp_periods"].value_or(0.0)) *
-                      o.T;
+  // the same defaults as the scene reader's
+  const double ramp =
+      (zone ? (*zone)["ramp_periods"].value_or(sph::relaxation_zone_default_ramp_periods)
+            : (*paddle)["prescribed"]["ramp_periods"].value_or(
+                  waves::PistonWavemakerSpec{}.ramp_periods)) *
+      o.T;
   const double omega = 2 * std::numbers::pi / o.T;
   const double k = waves::wavenumber(omega, depth, g);
   const double kh = k * depth;
