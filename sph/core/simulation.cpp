@@ -146,6 +146,27 @@ void Simulation::sort_by_cell(bool with_saved_state) {
     fluid_prefix_[k + 1] = fluid_prefix_[k] + (p_.kind[k] == static_cast<int>(ParticleKind::fluid));
   build_neighbour_list<Dim>(cells, p_.position.data(), p_.kind.data(), fluid_prefix_.data(), n,
                             2.0 * settings_.h + skin(), neighbours_);
+  list_position_ = p_.position;
+  ++list_builds_;
+}
+
+template <int Dim>
+bool Simulation::list_still_covers() const {
+  // a pair comes closer by at most twice the largest displacement since the build, so the list
+  // (radius 2h + skin) still holds every pair within 2h while that displacement is below skin/2
+  if (list_position_.size() != p_.position.size()) return false;
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p_.size());
+  double moved2 = 0.0;
+#pragma omp parallel for schedule(static) if (n > kParallelMin) reduction(max : moved2)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    double r2 = 0.0;
+    for (int d = 0; d < Dim; ++d) {
+      const double dx = p_.position[i * Dim + d] - list_position_[i * Dim + d];
+      r2 += dx * dx;
+    }
+    moved2 = std::max(moved2, r2);
+  }
+  return 4.0 * moved2 < skin() * skin();
 }
 
 template <int Dim>
@@ -265,8 +286,8 @@ void Simulation::step_impl() {
   const double rho0 = settings_.eos.rho0;
   constexpr int kFluid = static_cast<int>(ParticleKind::fluid);
 
-  // predictor: rates at t_n, then half a step
-  sort_by_cell<Dim>(false);
+  // predictor: rates at t_n, then half a step (on the list of an earlier step while it covers)
+  if (!list_still_covers<Dim>()) sort_by_cell<Dim>(false);
   compute_rates<Dim>();
   const double dt = time_step<Dim>();
   const double half = 0.5 * dt;
@@ -290,19 +311,8 @@ void Simulation::step_impl() {
   move_bodies<Dim>(Stage::predictor, dt);
   for (auto& e : effects_) e->after_update(Stage::predictor, time_, dt, p_);
 
-  // corrector: rates at t_n + dt/2 (the step's neighbour list still holds every pair within 2h
-  // unless some particle moved half a skin; then re-sort and rebuild), full step from t_n
-  double moved2 = 0.0;
-#pragma omp parallel for schedule(static) if (n > kParallelMin) reduction(max : moved2)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    double r2 = 0.0;
-    for (int d = 0; d < Dim; ++d) {
-      const double dx = p_.position[i * Dim + d] - position_n_[i * Dim + d];
-      r2 += dx * dx;
-    }
-    moved2 = std::max(moved2, r2);
-  }
-  if (!(4.0 * moved2 < skin() * skin())) sort_by_cell<Dim>(true);
+  // corrector: rates at t_n + dt/2, full step from t_n
+  if (!list_still_covers<Dim>()) sort_by_cell<Dim>(true);
   compute_rates<Dim>();
   bool finite = true;
 #pragma omp parallel for schedule(static) if (n > kParallelMin) reduction(&& : finite)
@@ -344,6 +354,8 @@ SimulationState Simulation::save() const {
   s.reals["velocity"] = p_.velocity;
   s.reals["density"] = p_.density;
   s.reals["last_dt"] = {last_dt_};
+  // the run goes on with the list it had, so a resumed run repeats the uninterrupted one exactly
+  if (!list_position_.empty()) s.reals["list_position"] = list_position_;
   s.integers["kind"].assign(p_.kind.begin(), p_.kind.end());
   s.integers["body"].assign(p_.body.begin(), p_.body.end());
   s.integers["id"].assign(p_.id.begin(), p_.id.end());
@@ -384,6 +396,20 @@ void Simulation::restore(const SimulationState& s) {
     p_.id[i] = static_cast<std::int64_t>(id[i]);
   }
   last_dt_ = reals("last_dt").at(0);
+  list_position_.clear();
+  if (auto it = s.reals.find("list_position");
+      it != s.reals.end() && it->second.size() == p_.position.size()) {
+    // rebuild the saved run's list from the positions it was built on; the particles are still
+    // in that build's cell order, so the stable sort leaves them (order_ is the identity)
+    std::vector<double> current = std::move(p_.position);
+    p_.position = it->second;
+    if (p_.dim == 2)
+      sort_by_cell<2>(false);
+    else
+      sort_by_cell<3>(false);
+    permute(current, order_, p_.dim, scratch_real_);
+    p_.position = std::move(current);
+  }
   time_ = s.time;
   step_ = s.step;
   auto optional_reals = [&](const std::string& k) {

@@ -68,6 +68,7 @@ class Simulation {
 
   double time() const { return time_; }
   long long steps() const { return step_; }
+  long long neighbour_list_builds() const { return list_builds_; }  // re-sorts included
   double last_dt() const { return last_dt_; }
   const SolverSettings& settings() const { return settings_; }
   const Particles& particles() const { return p_; }  // current, cell-sorted order
@@ -85,6 +86,8 @@ class Simulation {
   void step_impl();
   template <int Dim>
   void sort_by_cell(bool with_saved_state);
+  template <int Dim>
+  bool list_still_covers() const;
   template <int Dim>
   void compute_rates();
   template <int Dim>
@@ -108,6 +111,10 @@ class Simulation {
   CellList<2> cells2_;
   CellList<3> cells3_;
   NeighbourList neighbours_;
+  // positions the neighbour list was built on: it holds every pair within 2h until some
+  // particle has moved half a skin from there (then re-sort and rebuild); empty = no list yet
+  std::vector<double> list_position_;
+  long long list_builds_ = 0;
   PairLoopFunction<2> loop2_ = nullptr;
   PairLoopFunction<3> loop3_ = nullptr;
 
