@@ -68,6 +68,7 @@ RunRecord obtain_run(const std::string& label, const std::string& scene_file,
                      std::ostream& log, bool* reused) {
   const std::string h5 = (fs::path(directory) / "run.h5").string();
   const std::string scene_text = read_text(scene_file);
+  bool resume = false;
   if (fs::exists(h5)) {
     RunRecord rec = read_run_record(h5);
     const std::string why = mismatch(rec, scene_file, scene_text, dp, same_commit, code_version);
@@ -76,16 +77,33 @@ RunRecord obtain_run(const std::string& label, const std::string& scene_file,
           "run {}: {} cannot be reused: {}; remove that folder to rerun it, or point the runs "
           "folder elsewhere",
           label, h5, why));
-    if (reused) *reused = true;
-    log << fmt::format("  {:<24} reused  {}\n", label, h5);
-    return rec;
+    if (!std::isnan(rec.wall_seconds)) {
+      if (reused) *reused = true;
+      log << fmt::format("  {:<24} reused  {}\n", label, h5);
+      return rec;
+    }
+    // stopped before its end (the summary attributes are written last)
+    const std::string checkpoint = (fs::path(directory) / "checkpoint.h5").string();
+    if (!fs::exists(checkpoint))
+      throw CalibrationError(fmt::format(
+          "run {}: {} is unfinished (stopped at t = {:.4g} s) and there is no checkpoint to "
+          "continue it from; remove that folder to rerun it",
+          label, h5, rec.time.empty() ? 0.0 : rec.time.back()));
+    if (!launcher)
+      throw CalibrationError(
+          fmt::format("run {}: {} is unfinished and running SPH was not allowed", label, h5));
+    resume = true;
+    log << fmt::format("  {:<24} resuming wec run {} --resume {} (stopped at t = {:.4g} s)\n",
+                       label, scene_file, directory, rec.time.empty() ? 0.0 : rec.time.back())
+        << std::flush;
+  } else {
+    if (!launcher)
+      throw CalibrationError(
+          fmt::format("run {}: {} does not exist and running SPH was not allowed", label, h5));
+    log << fmt::format("  {:<24} running wec run {} --out {}\n", label, scene_file, directory)
+        << std::flush;
   }
-  if (!launcher)
-    throw CalibrationError(
-        fmt::format("run {}: {} does not exist and running SPH was not allowed", label, h5));
-  log << fmt::format("  {:<24} running wec run {} --out {}\n", label, scene_file, directory)
-      << std::flush;
-  launcher(scene_file, directory);
+  launcher(scene_file, directory, resume);
   if (!fs::exists(h5))
     throw CalibrationError(
         fmt::format("run {}: the SPH run finished without writing {}", label, h5));
@@ -94,6 +112,9 @@ RunRecord obtain_run(const std::string& label, const std::string& scene_file,
   if (!why.empty())
     throw CalibrationError(
         fmt::format("run {}: the run just made does not match the plan: {}", label, why));
+  if (std::isnan(rec.wall_seconds))
+    throw CalibrationError(
+        fmt::format("run {}: the SPH run ended without its end-of-run summary in {}", label, h5));
   if (reused) *reused = false;
   return rec;
 }
@@ -133,11 +154,12 @@ std::vector<ObtainedRun> obtain_runs(const CalibrationPlan& plan, const RunLaunc
         msg.str("");
       };
       const RunLauncher logged_launcher =
-          launcher ? RunLauncher([&](const std::string& scene, const std::string& dir) {
-            say();  // "running ..." before the run, not after it
-            launcher(scene, dir);
-          })
-                   : RunLauncher{};
+          launcher
+              ? RunLauncher([&](const std::string& scene, const std::string& dir, bool resume) {
+                  say();  // "running ..." before the run, not after it
+                  launcher(scene, dir, resume);
+                })
+              : RunLauncher{};
       try {
         o.record =
             obtain_run(fmt::format("'{}' ({})", run.name, run.where), scenes[i], o.directory,

@@ -14,7 +14,9 @@
 namespace wec::calibration {
 
 // Runs the SPH solver on `scene` with output folder `out_dir` (blocking); throws on failure.
-using RunLauncher = std::function<void(const std::string& scene, const std::string& out_dir)>;
+// `resume`: continue the interrupted run in `out_dir` from its checkpoint instead.
+using RunLauncher =
+    std::function<void(const std::string& scene, const std::string& out_dir, bool resume)>;
 
 struct ObtainedRun {
   const PlannedRun* planned = nullptr;
@@ -32,7 +34,9 @@ bool same_scene(const std::string& stored, const std::string& file_text);
 bool same_version(const std::string& stored, const std::string& current, bool same_commit);
 
 // One run: DIR/run.h5 reused when it was made from `scene_text` by a matching version (and, when
-// dp > 0, at that particle spacing), else made by `launcher` from `scene_file`. `label` names the
+// dp > 0, at that particle spacing), else made by `launcher` from `scene_file`. A matching run
+// that did not finish (no end-of-run summary: the process was stopped) is continued from
+// DIR/checkpoint.h5, so a plan's hours of SPH can span several sittings. `label` names the
 // run in messages. Throws CalibrationError on a mismatch (the reason and what to do) or failure.
 RunRecord obtain_run(const std::string& label, const std::string& scene_file,
                      const std::string& directory, double dp, bool same_commit,

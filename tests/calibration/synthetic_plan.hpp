@@ -50,10 +50,11 @@ inline std::string scene_text(const std::string& name) {
   return "# synthetic scene\n[case]\nname = \"" + name + "\"\n";
 }
 
-// One run.h5 under dir/runs/name with the given channels, rows from `row(t)`.
+// One run.h5 under dir/runs/name with the given channels, rows from `row(t)`; `finished` false
+// leaves out the end-of-run summary, as a run stopped half-way does.
 inline void write_run(const std::string& dir, const std::string& name, const Truth& truth,
                       const std::vector<std::string>& channels, double end, double dt,
-                      const std::function<std::vector<double>(double)>& row) {
+                      const std::function<std::vector<double>(double)>& row, bool finished = true) {
   std::vector<wec::sph::io::Channel> ch;
   for (const auto& c : channels) ch.push_back({c, c.find("eta") != std::string::npos ? "m" : "-"});
   auto w = wec::sph::io::RunWriter::create(
@@ -62,6 +63,7 @@ inline void write_run(const std::string& dir, const std::string& name, const Tru
     const double t = i * dt;
     w.append(t, row(t));
   }
+  if (finished) w.set_attribute("wall_seconds", 1.0);  // a finished `wec run` writes it last
   w.flush();
 }
 

@@ -129,7 +129,8 @@ TEST(Calibrate, MismatchedOrMissingRunsAreClearErrors) {
             }).find("does not exist and running SPH was not allowed"),
             std::string::npos);
   int launched = 0;
-  const RunLauncher relaunch = [&](const std::string& scene, const std::string& out) {
+  const RunLauncher relaunch = [&](const std::string& scene, const std::string& out, bool resume) {
+    EXPECT_FALSE(resume);
     ++launched;
     EXPECT_NE(scene.find("decay_150.toml"), std::string::npos);
     EXPECT_NE(out.find("runs/decay_150"), std::string::npos);
@@ -142,9 +143,52 @@ TEST(Calibrate, MismatchedOrMissingRunsAreClearErrors) {
   std::filesystem::remove_all(dir.file("runs/decay_150"));
   EXPECT_NE(message_of([&] {
               obtain_runs(
-                  plan, [](const std::string&, const std::string&) {}, truth.version, log);
+                  plan, [](const std::string&, const std::string&, bool) {}, truth.version, log);
             }).find("without writing"),
             std::string::npos);
+}
+
+TEST(Calibrate, AnUnfinishedRunIsContinuedFromItsCheckpoint) {
+  TempDir dir("calibrate_resume");
+  const synthetic::Truth truth;
+  synthetic::write_synthetic_calibration(dir.str(), truth);
+  const CalibrationPlan plan = read_calibration_plan(dir.file("plan.toml"));
+  const std::string run = dir.file("runs/decay_150");
+  std::filesystem::copy_file(run + "/run.h5", dir.file("finished.h5"));
+  // the same run stopped half-way: no summary attribute yet
+  synthetic::write_run(
+      dir.str(), "decay_150", truth, {"float.theta"}, 1.0, 0.01,
+      [](double) { return std::vector<double>{0.0}; }, false);
+  std::ostringstream log;
+  EXPECT_NE(message_of([&] { obtain_runs(plan, {}, truth.version, log); }).find("no checkpoint"),
+            std::string::npos);
+  synthetic::write_file(run + "/checkpoint.h5", "stands for a checkpoint");
+  EXPECT_NE(message_of([&] {
+              obtain_runs(plan, {}, truth.version, log);
+            }).find("is unfinished and running SPH was not allowed"),
+            std::string::npos);
+  int resumed = 0;
+  const RunLauncher resume = [&](const std::string& scene, const std::string& out, bool again) {
+    EXPECT_TRUE(again);
+    EXPECT_NE(scene.find("decay_150.toml"), std::string::npos);
+    ++resumed;
+    std::filesystem::copy_file(dir.file("finished.h5"), out + "/run.h5",
+                               std::filesystem::copy_options::overwrite_existing);
+  };
+  const auto runs = obtain_runs(plan, resume, truth.version, log);
+  EXPECT_EQ(resumed, 1);
+  EXPECT_FALSE(runs[1].reused);
+  EXPECT_NE(log.str().find("resuming"), std::string::npos) << log.str();
+  // a continuation that still does not finish is an error, not a fit of half a record
+  synthetic::write_run(
+      dir.str(), "decay_150", truth, {"float.theta"}, 1.0, 0.01,
+      [](double) { return std::vector<double>{0.0}; }, false);
+  synthetic::write_file(run + "/checkpoint.h5", "stands for a checkpoint");
+  const std::string unfinished = message_of([&] {
+    obtain_runs(
+        plan, [](const std::string&, const std::string&, bool) {}, truth.version, log);
+  });
+  EXPECT_NE(unfinished.find("without its end-of-run summary"), std::string::npos) << unfinished;
 }
 
 TEST(Calibrate, MissingRunsAreMadeSideBySideWithJobs) {
@@ -160,7 +204,7 @@ TEST(Calibrate, MissingRunsAreMadeSideBySideWithJobs) {
     std::filesystem::remove_all(dir.file("runs/" + name));
   }
   std::atomic<int> running{0}, most{0}, launched{0};
-  const RunLauncher slow = [&](const std::string&, const std::string& out) {
+  const RunLauncher slow = [&](const std::string&, const std::string& out, bool) {
     const int now = ++running;
     for (int seen = most; now > seen && !most.compare_exchange_weak(seen, now);) {
     }
@@ -186,10 +230,11 @@ TEST(Calibrate, MissingRunsAreMadeSideBySideWithJobs) {
   for (const auto& name : missing) std::filesystem::remove_all(dir.file("runs/" + name));
   plan.jobs = 1;
   launched = 0;
-  const RunLauncher fails_on_forced = [&](const std::string& scene, const std::string& out) {
+  const RunLauncher fails_on_forced = [&](const std::string& scene, const std::string& out,
+                                          bool resume) {
     if (scene.find("forced_T190_a120") != std::string::npos)
       throw CalibrationError("SPH run failed on purpose");
-    slow(scene, out);
+    slow(scene, out, resume);
   };
   EXPECT_NE(message_of([&] {
               obtain_runs(plan, fails_on_forced, truth.version, log);
