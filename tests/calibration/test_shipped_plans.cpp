@@ -1,4 +1,4 @@
-// The shipped calibration plans read, and every edited 2D scene they name loads as a scene (so a
+// The shipped calibration plans read, and every edited scene they name loads as a scene (so a
 // scene edit that a case no longer accepts fails here, not after hours of SPH).
 #include <gtest/gtest.h>
 
@@ -44,12 +44,25 @@ TEST(ShippedPlans, TwoDimensionalPlansReadAndTheirScenesLoad) {
   EXPECT_EQ(full.of_kind(RunKind::fixed).size(), 5u);
 }
 
-TEST(ShippedPlans, ThreeDimensionalPlanReads) {
+TEST(ShippedPlans, ThreeDimensionalPlanReadsAndItsScenesLoad) {
   TempDir dir("shipped_plan_3d");
   const CalibrationPlan plan = read_in("wavestar_1to10.plan.toml", dir);
   EXPECT_FALSE(plan.allow_incomplete);
   EXPECT_EQ(plan.of_kind(RunKind::free_decay).size(), 2u);
   EXPECT_EQ(plan.of_kind(RunKind::forced).size(), 10u);
   EXPECT_EQ(plan.of_kind(RunKind::fixed).size(), 5u);
-  EXPECT_EQ(plan.elevation_channel, "eta_p5");
+  EXPECT_EQ(plan.of_kind(RunKind::empty_tank).size(), 5u);
+  EXPECT_EQ(plan.elevation_channel, "eta_x5");
+  // the float's runs are 3D, the incident waves come from the empty tank's 2D section
+  for (const auto& run : plan.runs) {
+    const std::string scene = run_scene_file(plan, run);
+    EXPECT_NO_THROW({
+      const auto s = wec::sph::load_scene(scene);
+      EXPECT_NEAR(s.simulation->settings().dp, plan.dp, 1e-12) << run.name;
+      EXPECT_EQ(s.simulation->settings().dim, run.kind == RunKind::empty_tank ? 2 : 3) << run.name;
+    }) << run.name;
+    if (run.kind == RunKind::fixed) {
+      EXPECT_EQ(run.incident, "empty_T" + run.name.substr(7));
+    }
+  }
 }

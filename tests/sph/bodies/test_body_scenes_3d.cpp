@@ -22,7 +22,8 @@ std::size_t count_of(const Simulation& sim, const std::string& body) {
 TEST(BodyScenes3D, EveryWavestarCaseBuildsAndSteps) {
   st::SingleThread one;
   for (const char* name : {"wavestar_fixed_3d", "wavestar_free_3d", "wavestar_free_extreme_3d",
-                           "wavestar_pto_3d", "wavestar_decay_3d", "wavestar_forced_3d"}) {
+                           "wavestar_pto_3d", "wavestar_decay_3d", "wavestar_forced_3d",
+                           "wavestar_fixed_relax_3d", "wavestar_pto_relax_3d"}) {
     SCOPED_TRACE(name);
     auto d = wec::input::Dictionary::from_file(st::case_file(std::string(name) + ".toml"));
     d->set("domain.dp=0.25");
@@ -30,6 +31,24 @@ TEST(BodyScenes3D, EveryWavestarCaseBuildsAndSteps) {
     ASSERT_EQ(scene.dim, 3);
     ASSERT_GT(count_of(*scene.simulation, "float"), 0u);
     const auto s = st::run(scene, 0.004, 0.002);
+    for (const auto& row : s.rows)
+      for (double v : row) ASSERT_TRUE(std::isfinite(v));
+  }
+}
+
+// The empty relaxation-zone tank of the 3D calibration and its x-z section, from which the plan
+// takes the incident wave (cases/wavestar_1to10.plan.toml): both build and step.
+TEST(BodyScenes3D, TheCalibrationTankAndItsSectionBuildAndStep) {
+  st::SingleThread one;
+  for (const auto& [name, dim] :
+       {std::pair{"wave_tank_relax_3d", 3}, {"wave_tank_relax_h3_2d", 2}}) {
+    SCOPED_TRACE(name);
+    auto d = wec::input::Dictionary::from_file(st::case_file(std::string(name) + ".toml"));
+    d->set("domain.dp=0.25");
+    Scene scene = build_scene(*d);
+    ASSERT_EQ(scene.dim, dim);
+    const auto s = st::run(scene, 0.004, 0.002);
+    ASSERT_FALSE(s.rows.empty());
     for (const auto& row : s.rows)
       for (double v : row) ASSERT_TRUE(std::isfinite(v));
   }
