@@ -12,7 +12,9 @@
 //    section heaves nearly in phase with the wave, and at dp = 0.1 m the fluid still pushes on the
 //    hull from 2h = 0.34 m away, close to the 0.4 m draught. The test checks stability, that the
 //    float is thrown well off its rest pose (theta range > 0.3 rad) and that the wave unloads it to
-//    under a quarter of its at-rest moment at some instant, not the emergence itself.
+//    under a quarter of its at-rest moment at some instant, not the emergence itself;
+//  - the same float resting on an end stop 0.2 rad up, in the same wave: it leaves the water in
+//    the troughs and slams back in at the crests (the emergence the free float does not reach).
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -89,8 +91,10 @@ TEST(HardCases, WedgeDroppedFromTenCentimetresStaysStable) {
   EXPECT_GT(v.back(), v.front());          // and the water slowed it
 }
 
-TEST(HardCases, FloatInTheExtremeWaveStaysStableAndIsUnloaded2D) {
-  st::SingleThread one;
+namespace {
+
+// cases/wavestar_free_extreme_2d.toml in the CI tank described at the top of this file.
+std::shared_ptr<wec::input::Dictionary> extreme_wave_in_the_ci_tank(const std::string& extra) {
   std::string text = st::read_text(st::case_file("wavestar_free_extreme_2d.toml"));
   replace(text, "lower = [-0.6, -3.0]", "lower = [1.9, -3.0]");  // tank
   replace(text, "upper = [16.0, 2.2]", "upper = [12.0, 2.2]");
@@ -99,18 +103,32 @@ TEST(HardCases, FloatInTheExtremeWaveStaysStableAndIsUnloaded2D) {
   replace(text, "lower = [-0.2, -3.0]", "lower = [2.3, -3.0]");  // paddle
   replace(text, "upper = [0.0, 0.8]", "upper = [2.5, 0.8]");
   replace(text, "start = 11.0\nend = 16.0", "start = 8.5\nend = 12.0");  // damping zone
+  replace(text, "theta0 = 0.0\n", "theta0 = 0.0\n" + extra);
   auto d = wec::input::Dictionary::from_string(text, "wavestar_free_extreme_2d.toml");
   d->set("domain.dp=0.1");
   d->set("bodies.paddle.prescribed.ramp_periods=1.0");
-  const double end = 9.5;
   d->set("time.end=9.5");
-  Scene scene = build_scene(*d);
+  return d;
+}
+
+Health extreme_wave_health() {
   Health health;
   health.x_lo = 1.9;
   health.x_hi = 12.0;
   health.floor = -3.0;
   // away from the float (slamming, green water), the paddle and the breaking crest region
   health.away = [](double x, double z) { return std::abs(x - 5.0) > 1.5 && x > 3.0 && z < -0.5; };
+  return health;
+}
+
+}  // namespace
+
+TEST(HardCases, FloatInTheExtremeWaveStaysStableAndIsUnloaded2D) {
+  st::SingleThread one;
+  auto d = extreme_wave_in_the_ci_tank("");
+  const double end = 9.5;
+  Scene scene = build_scene(*d);
+  Health health = extreme_wave_health();
   const auto s = st::run(scene, end, 0.01, std::ref(health));
   ASSERT_EQ(health.failure, "");
   EXPECT_NEAR(s.time.back(), end, 1e-2);
@@ -128,4 +146,46 @@ TEST(HardCases, FloatInTheExtremeWaveStaysStableAndIsUnloaded2D) {
   EXPECT_LT(health.worst_density, 0.03);
   EXPECT_GT(th_max - th_min, 0.3);    // the extreme wave throws the float about
   EXPECT_LT(m_min, 0.25 * m_static);  // and unloads it (measured: 13% of the at-rest moment)
+}
+
+// The float on an end stop 0.2 rad above its still-water angle (the lower stop of the hinge, as a
+// Wavestar float is held in storms): its draught at rest is ~0.08 m instead of 0.4 m, so the
+// wave's troughs leave it fully out of the water and its crests slam it back in (measured: out of
+// the water at 3.52-4.16 s and 5.74-5.88 s; at dp = 0.1 m the wave reaching the float is 0.41 m
+// high, not 0.68 m, so not every trough clears it).
+TEST(HardCases, FloatOnItsEndStopLeavesAndReentersTheExtremeWave2D) {
+  st::SingleThread one;
+  auto d = extreme_wave_in_the_ci_tank("\n[bodies.pto]\nkind = \"none\"\nend_stops = [0.2, 1.0]\n");
+  d->set("bodies.float.hinge.theta0=0.2");
+  const double end = 9.5;
+  Scene scene = build_scene(*d);
+  Health health = extreme_wave_health();
+  const auto s = st::run(scene, end, 0.01, std::ref(health));
+  ASSERT_EQ(health.failure, "");
+  EXPECT_NEAR(s.time.back(), end, 1e-2);
+  const auto theta = s.column("float.theta"), m = s.column("float.moment_fluid"),
+             g = s.column("float.moment_gravity");
+  // out of the water: no fluid moment (under 1% of the weight's); count the separate spells
+  double out_time = 0.0, th_max = -1e9, m_max = 0.0;
+  int spells = 0;
+  bool out_before = false;
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    th_max = std::max(th_max, theta[i]);
+    if (s.time[i] < 3.0) continue;
+    m_max = std::max(m_max, m[i]);
+    const bool out = std::abs(m[i]) < 0.01 * std::abs(g[i]);
+    if (out) out_time += 0.01;
+    if (out && !out_before) ++spells;
+    out_before = out;
+  }
+  const double m_rest = m.at(50);  // t = 0.5 s, before the waves arrive
+  std::printf(
+      "end stop, extreme wave 2D: out of the water %.2f s in %d spells after 3 s, theta max %.3f "
+      "rad, fluid moment max %.0f N m (at rest %.0f), max |rho/rho0 - 1| away %.4f\n",
+      out_time, spells, th_max, m_max, m_rest, health.worst_density);
+  EXPECT_LT(health.worst_density, 0.03);
+  EXPECT_GT(out_time, 0.3);        // it leaves the water ...
+  EXPECT_GE(spells, 2);            // ... more than once, so it also came back in
+  EXPECT_GT(m_max, 3.0 * m_rest);  // the crests slam it
+  EXPECT_GT(th_max, 0.2 + 0.005);  // and lift it off the stop
 }
