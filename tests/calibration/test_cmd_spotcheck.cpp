@@ -57,12 +57,17 @@ TEST(WecSpotcheck, RunsSphAtTheRomOptimumAndItsMultiples) {
     EXPECT_TRUE(std::isfinite(json_number(json, "P_sph", p))) << json;
     EXPECT_NEAR(json_number(json, "dp", p), 0.2, 1e-12);
   }
-  const std::string scene_half = dir.file("sc/runs/scenes/C" + [&] {
+  const std::string half = "C" + [&] {
     std::ostringstream s;
     s.precision(4);
     s << 0.5 * C_opt;
     return s.str();
-  }() + ".toml");
+  }();
+  const std::string scene_half = dir.file("sc/runs/scenes/" + half + ".toml");
+  // each run's own output (progress and summary) is kept beside it
+  const std::string run_log = read(dir.file("sc/runs/" + half + "/run.log"));
+  EXPECT_NE(run_log.find("Ran "), std::string::npos) << run_log;
+  EXPECT_NE(run_log.find("particle-steps/s"), std::string::npos) << run_log;
   const toml::table t = toml::parse_file(scene_half);
   EXPECT_NEAR(t["bodies"][1]["pto"]["C"].value_or(0.0), 0.5 * C_opt, 1e-5 * C_opt);
   EXPECT_DOUBLE_EQ(t["bodies"][0]["prescribed"]["T"].value_or(0.0), 1.5);

@@ -1,11 +1,16 @@
 #pragma once
-// `wec run SCENE --out DIR [--threads N] --quiet` as a child process of this executable, for the
-// commands that make SPH runs (calibrate, spotcheck, study).
+// `wec run SCENE --out DIR [--threads N]` as a child process of this executable, for the
+// commands that make SPH runs (calibrate, spotcheck, study). The child's progress lines and
+// messages go to DIR/run.log (appended, so a resumed run continues it): `tail -f` it to follow a
+// long run; a failure quotes its last lines.
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
+#include <deque>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -26,12 +31,25 @@ inline std::string own_executable() {
   return p;
 }
 
+// The last `n` lines of a text file (empty when it cannot be read).
+inline std::string last_lines(const std::string& file, std::size_t n) {
+  std::ifstream in(file);
+  std::deque<std::string> lines;
+  for (std::string line; std::getline(in, line);) {
+    lines.push_back(line);
+    if (lines.size() > n) lines.pop_front();
+  }
+  std::string out;
+  for (const auto& l : lines) out += "\n    " + l;
+  return out;
+}
+
 // Throws CalibrationError when the run fails. `extra` is appended to the command line (not to a
 // resumed run's: it continues with the options it was started with).
 inline calibration::RunLauncher sph_launcher(int threads, std::vector<std::string> extra = {}) {
   return [exe = own_executable(), threads, extra](const std::string& scene, const std::string& out,
                                                   bool resume) {
-    std::vector<std::string> args{exe, "run", scene, resume ? "--resume" : "--out", out, "--quiet"};
+    std::vector<std::string> args{exe, "run", scene, resume ? "--resume" : "--out", out};
     if (threads > 0) {
       args.push_back("--threads");
       args.push_back(std::to_string(threads));
@@ -40,19 +58,29 @@ inline calibration::RunLauncher sph_launcher(int threads, std::vector<std::strin
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
+    std::error_code ec;
+    std::filesystem::create_directories(out, ec);
+    const std::string log = (std::filesystem::path(out) / "run.log").string();
     std::fflush(nullptr);
     const pid_t pid = fork();
     if (pid < 0) throw calibration::CalibrationError("cannot start an SPH run");
     if (pid == 0) {
+      const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+      if (fd >= 0) {
+        dup2(fd, STDOUT_FILENO);
+        dup2(fd, STDERR_FILENO);
+        close(fd);
+      }
       execv(argv[0], argv.data());
       _exit(127);
     }
     int status = 0;
     waitpid(pid, &status, 0);
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-      throw calibration::CalibrationError(fmt::format(
-          "SPH run 'wec run {} {} {}' failed (status {})", scene, resume ? "--resume" : "--out",
-          out, WIFEXITED(status) ? WEXITSTATUS(status) : -1));
+      throw calibration::CalibrationError(
+          fmt::format("SPH run 'wec run {} {} {}' failed (status {}); the end of {}:{}", scene,
+                      resume ? "--resume" : "--out", out,
+                      WIFEXITED(status) ? WEXITSTATUS(status) : -1, log, last_lines(log, 5)));
   };
 }
 
