@@ -53,13 +53,13 @@ TEST(ShippedPlans, ThreeDimensionalPlanReadsAndItsScenesLoad) {
   EXPECT_EQ(plan.of_kind(RunKind::fixed).size(), 5u);
   EXPECT_EQ(plan.of_kind(RunKind::empty_tank).size(), 5u);
   EXPECT_EQ(plan.elevation_channel, "eta_x5");
-  // the float's runs are 3D, the incident waves come from the empty tank's 2D section
+  // every run 3D, in one tank
   for (const auto& run : plan.runs) {
     const std::string scene = run_scene_file(plan, run);
     EXPECT_NO_THROW({
       const auto s = wec::sph::load_scene(scene);
       EXPECT_NEAR(s.simulation->settings().dp, plan.dp, 1e-12) << run.name;
-      EXPECT_EQ(s.simulation->settings().dim, run.kind == RunKind::empty_tank ? 2 : 3) << run.name;
+      EXPECT_EQ(s.simulation->settings().dim, 3) << run.name;
     }) << run.name;
     if (run.kind == RunKind::fixed) {
       EXPECT_EQ(run.incident, "empty_T" + run.name.substr(7));

@@ -36,22 +36,18 @@ TEST(BodyScenes3D, EveryWavestarCaseBuildsAndSteps) {
   }
 }
 
-// The empty relaxation-zone tank of the 3D calibration and its x-z section, from which the plan
-// takes the incident wave (cases/wavestar_1to10.plan.toml): both build and step.
-TEST(BodyScenes3D, TheCalibrationTankAndItsSectionBuildAndStep) {
+// The empty relaxation-zone tank of the 3D calibration, from which the plan takes the incident
+// wave (cases/wavestar_1to10.plan.toml): it builds and steps.
+TEST(BodyScenes3D, TheCalibrationTankBuildsAndSteps) {
   st::SingleThread one;
-  for (const auto& [name, dim] :
-       {std::pair{"wave_tank_relax_3d", 3}, {"wave_tank_relax_h3_2d", 2}}) {
-    SCOPED_TRACE(name);
-    auto d = wec::input::Dictionary::from_file(st::case_file(std::string(name) + ".toml"));
-    d->set("domain.dp=0.25");
-    Scene scene = build_scene(*d);
-    ASSERT_EQ(scene.dim, dim);
-    const auto s = st::run(scene, 0.004, 0.002);
-    ASSERT_FALSE(s.rows.empty());
-    for (const auto& row : s.rows)
-      for (double v : row) ASSERT_TRUE(std::isfinite(v));
-  }
+  auto d = wec::input::Dictionary::from_file(st::case_file("wave_tank_relax_3d.toml"));
+  d->set("domain.dp=0.25");
+  Scene scene = build_scene(*d);
+  ASSERT_EQ(scene.dim, 3);
+  const auto s = st::run(scene, 0.004, 0.002);
+  ASSERT_FALSE(s.rows.empty());
+  for (const auto& row : s.rows)
+    for (double v : row) ASSERT_TRUE(std::isfinite(v));
 }
 
 TEST(BodyScenes3D, PtoDampingIsSetByTheBodysName) {
