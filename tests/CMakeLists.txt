@@ -30,3 +30,5 @@ wecsph_add_test_dir(rom wecsph::rom)
 wecsph_add_test_dir(calibration wecsph::calibration)
 # Long validation runs (convergence, fine resolutions): ctest -L validation.
 wecsph_add_test_dir(validation wecsph::calibration)
+# after every gtest_discover_tests above, so that ctest includes it after the discovered tests
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/long_tests.cmake)
