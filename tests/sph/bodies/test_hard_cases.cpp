@@ -93,6 +93,8 @@ TEST(HardCases, WedgeDroppedFromTenCentimetresStaysStable) {
 
 namespace {
 
+constexpr double kExtremeWaveEnd = 9.5;  // s, the scenes' time.end
+
 // cases/wavestar_free_extreme_2d.toml in the CI tank described at the top of this file.
 std::shared_ptr<wec::input::Dictionary> extreme_wave_in_the_ci_tank(const std::string& extra) {
   std::string text = st::read_text(st::case_file("wavestar_free_extreme_2d.toml"));
@@ -107,7 +109,7 @@ std::shared_ptr<wec::input::Dictionary> extreme_wave_in_the_ci_tank(const std::s
   auto d = wec::input::Dictionary::from_string(text, "wavestar_free_extreme_2d.toml");
   d->set("domain.dp=0.1");
   d->set("bodies.paddle.prescribed.ramp_periods=1.0");
-  d->set("time.end=9.5");
+  d->set(fmt::format("time.end={}", kExtremeWaveEnd));
   return d;
 }
 
@@ -121,17 +123,23 @@ Health extreme_wave_health() {
   return health;
 }
 
+// Runs the scene on one thread with the health checks at every step (the caller asserts
+// health.failure is empty) and checks that it ran to its end.
+st::Series run_extreme_wave(wec::input::Dictionary& d, Health& health) {
+  st::SingleThread one;
+  Scene scene = build_scene(d);
+  health = extreme_wave_health();
+  auto s = st::run(scene, kExtremeWaveEnd, 0.01, std::ref(health));
+  EXPECT_NEAR(s.time.empty() ? 0.0 : s.time.back(), kExtremeWaveEnd, 1e-2);
+  return s;
+}
+
 }  // namespace
 
 TEST(HardCases, FloatInTheExtremeWaveStaysStableAndIsUnloaded2D) {
-  st::SingleThread one;
-  auto d = extreme_wave_in_the_ci_tank("");
-  const double end = 9.5;
-  Scene scene = build_scene(*d);
-  Health health = extreme_wave_health();
-  const auto s = st::run(scene, end, 0.01, std::ref(health));
+  Health health;
+  const auto s = run_extreme_wave(*extreme_wave_in_the_ci_tank(""), health);
   ASSERT_EQ(health.failure, "");
-  EXPECT_NEAR(s.time.back(), end, 1e-2);
   const auto theta = s.column("float.theta"), m = s.column("float.moment_fluid");
   double th_min = 1e9, th_max = -1e9, m_min = 1e300;
   for (double v : theta) th_min = std::min(th_min, v), th_max = std::max(th_max, v);
@@ -154,15 +162,11 @@ TEST(HardCases, FloatInTheExtremeWaveStaysStableAndIsUnloaded2D) {
 // the water at 3.52-4.16 s and 5.74-5.88 s; at dp = 0.1 m the wave reaching the float is 0.41 m
 // high, not 0.68 m, so not every trough clears it).
 TEST(HardCases, FloatOnItsEndStopLeavesAndReentersTheExtremeWave2D) {
-  st::SingleThread one;
   auto d = extreme_wave_in_the_ci_tank("\n[bodies.pto]\nkind = \"none\"\nend_stops = [0.2, 1.0]\n");
   d->set("bodies.float.hinge.theta0=0.2");
-  const double end = 9.5;
-  Scene scene = build_scene(*d);
-  Health health = extreme_wave_health();
-  const auto s = st::run(scene, end, 0.01, std::ref(health));
+  Health health;
+  const auto s = run_extreme_wave(*d, health);
   ASSERT_EQ(health.failure, "");
-  EXPECT_NEAR(s.time.back(), end, 1e-2);
   const auto theta = s.column("float.theta"), m = s.column("float.moment_fluid"),
              g = s.column("float.moment_gravity");
   // out of the water: no fluid moment (under 1% of the weight's); count the separate spells
