@@ -44,17 +44,15 @@ inline std::string last_lines(const std::string& file, std::size_t n) {
   return out;
 }
 
-// Throws CalibrationError when the run fails. `extra` is appended to the command line (not to a
-// resumed run's: it continues with the options it was started with).
-inline calibration::RunLauncher sph_launcher(int threads, std::vector<std::string> extra = {}) {
-  return [exe = own_executable(), threads, extra](const std::string& scene, const std::string& out,
-                                                  bool resume) {
+// Throws CalibrationError when the run fails.
+inline calibration::RunLauncher sph_launcher(int threads) {
+  return [exe = own_executable(), threads](const std::string& scene, const std::string& out,
+                                           bool resume) {
     std::vector<std::string> args{exe, "run", scene, resume ? "--resume" : "--out", out};
     if (threads > 0) {
       args.push_back("--threads");
       args.push_back(std::to_string(threads));
     }
-    if (!resume) args.insert(args.end(), extra.begin(), extra.end());
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
