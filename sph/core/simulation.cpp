@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "sph/core/mdbc.hpp"
 #include "sph/core/neighbour_list.hpp"
 #include "sph/core/parallel.hpp"
 
@@ -56,11 +57,13 @@ void from_world(const Eigen::Vector3d& w, double* x) {
 }  // namespace
 
 Simulation::Simulation(SolverSettings settings, Particles particles, std::vector<Body> bodies,
-                       std::vector<std::unique_ptr<ParticleEffect>> effects)
+                       std::vector<std::unique_ptr<ParticleEffect>> effects,
+                       std::vector<double> ghost_offset)
     : settings_(std::move(settings)),
       p_(std::move(particles)),
       bodies_(std::move(bodies)),
-      effects_(std::move(effects)) {
+      effects_(std::move(effects)),
+      ghost_offset_(std::move(ghost_offset)) {
   const int dim = settings_.dim;
   if (dim != 2 && dim != 3) throw std::invalid_argument("Simulation: dim must be 2 or 3");
   if (p_.dim != dim) throw std::invalid_argument("Simulation: particles have the wrong dim");
@@ -68,6 +71,11 @@ Simulation::Simulation(SolverSettings settings, Particles particles, std::vector
     throw std::invalid_argument("Simulation: h, dp and c0 must be positive");
   for (std::size_t i = 0; i < p_.size(); ++i)
     if (p_.is_fluid(i)) ++fluid_count_;
+  if (mdbc() && ghost_offset_.size() != 3 * p_.size())
+    throw std::invalid_argument(
+        fmt::format("Simulation: mdbc needs 3 ghost offset components per particle ({}), got {}",
+                    3 * p_.size(), ghost_offset_.size()));
+  if (!mdbc()) ghost_offset_.clear();
 
   // the cell grid: cells of the neighbour-list radius (kernel support 2h plus the skin)
   const double cell = 2.0 * settings_.h + skin();
@@ -99,6 +107,7 @@ Simulation::Simulation(SolverSettings settings, Particles particles, std::vector
     if (b.count > 0) info.centroid /= static_cast<double>(b.count);
     b.motion->start(info);
   }
+  for (const auto& b : bodies_) body_rotation_.push_back(b.motion->pose().rotation);
 }
 
 Simulation::~Simulation() = default;
@@ -147,24 +156,54 @@ void Simulation::sort_by_cell(bool with_saved_state) {
   build_neighbour_list<Dim>(cells, p_.position.data(), p_.kind.data(), fluid_prefix_.data(), n,
                             2.0 * settings_.h + skin(), neighbours_);
   list_position_ = p_.position;
+  if (mdbc()) {
+    place_ghosts<Dim>();
+    build_ghost_list<Dim>(cells, p_.position.data(), p_.kind.data(), ghost_.data(), n,
+                          2.0 * settings_.h + skin(), ghost_list_);
+    ghost_list_position_ = ghost_;
+  }
   ++list_builds_;
+}
+
+template <int Dim>
+void Simulation::place_ghosts() {
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p_.size());
+  ghost_.resize(p_.position.size());
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    if (p_.kind[i] == static_cast<int>(ParticleKind::fluid)) continue;
+    const Eigen::Vector3d off0(&ghost_offset_[3 * p_.id[i]]);
+    const int b = p_.body[i];
+    const Eigen::Vector3d off = b >= 0 ? Eigen::Vector3d(body_rotation_[b] * off0) : off0;
+    double o[Dim];
+    from_world<Dim>(off, o);
+    for (int d = 0; d < Dim; ++d) ghost_[i * Dim + d] = p_.position[i * Dim + d] + o[d];
+  }
 }
 
 template <int Dim>
 bool Simulation::list_still_covers() const {
   // a pair comes closer by at most twice the largest displacement since the build, so the list
   // (radius 2h + skin) still holds every pair within 2h while that displacement is below skin/2
+  // (mdbc: the ghost nodes, whose fluid list has the same radius, count as particles)
   if (list_position_.size() != p_.position.size()) return false;
+  if (mdbc() && ghost_list_position_.size() != p_.position.size()) return false;
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p_.size());
+  const bool ghosts = mdbc();
   double moved2 = 0.0;
 #pragma omp parallel for schedule(static) if (n > kParallelMin) reduction(max : moved2)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
-    double r2 = 0.0;
+    double r2 = 0.0, g2 = 0.0;
     for (int d = 0; d < Dim; ++d) {
       const double dx = p_.position[i * Dim + d] - list_position_[i * Dim + d];
       r2 += dx * dx;
     }
-    moved2 = std::max(moved2, r2);
+    if (ghosts && p_.kind[i] != static_cast<int>(ParticleKind::fluid))
+      for (int d = 0; d < Dim; ++d) {
+        const double dg = ghost_[i * Dim + d] - ghost_list_position_[i * Dim + d];
+        g2 += dg * dg;
+      }
+    moved2 = std::max({moved2, r2, g2});
   }
   return 4.0 * moved2 < skin() * skin();
 }
@@ -180,6 +219,17 @@ void Simulation::compute_rates() {
   viscous_rate_.resize(n);
   const TaitEos eos = settings_.eos;
   const std::ptrdiff_t sn = static_cast<std::ptrdiff_t>(n);
+  if (mdbc()) {
+    MdbcInput g;
+    g.n = n;
+    g.position = p_.position.data();
+    g.ghost = ghost_.data();
+    g.kind = p_.kind.data();
+    g.mass = settings_.mass();
+    g.h = settings_.h;
+    g.rho0 = eos.rho0;
+    mdbc_boundary_density<Dim>(ghost_list_, g, p_.density.data());
+  }
 #pragma omp parallel for schedule(static) if (sn > kParallelMin)
   for (std::ptrdiff_t i = 0; i < sn; ++i) {
     pressure_[i] = eos.pressure(p_.density[i]);
@@ -207,6 +257,12 @@ void Simulation::compute_rates() {
     loop2_(neighbours_, in, settings_.model, out);
   else
     loop3_(neighbours_, in, settings_.model, out);
+  if (mdbc()) {
+    // boundary densities come from the fluid at every evaluation, not from their rate
+#pragma omp parallel for schedule(static) if (sn > kParallelMin)
+    for (std::ptrdiff_t i = 0; i < sn; ++i)
+      if (p_.kind[i] != static_cast<int>(ParticleKind::fluid)) density_rate_[i] = 0.0;
+  }
 }
 
 template <int Dim>
@@ -262,6 +318,7 @@ void Simulation::move_bodies(Stage stage, double dt) {
     if (!motion.moves() && !motion.needs_load()) continue;
     poses[b] = motion.advance(stage, time_, dt, loads_[b]);
     moving[b] = motion.moves();
+    if (moving[b]) body_rotation_[b] = poses[b].rotation;
   }
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p_.size());
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
@@ -287,6 +344,7 @@ void Simulation::step_impl() {
   constexpr int kFluid = static_cast<int>(ParticleKind::fluid);
 
   // predictor: rates at t_n, then half a step (on the list of an earlier step while it covers)
+  if (mdbc()) place_ghosts<Dim>();
   if (!list_still_covers<Dim>()) sort_by_cell<Dim>(false);
   compute_rates<Dim>();
   const double dt = time_step<Dim>();
@@ -312,6 +370,7 @@ void Simulation::step_impl() {
   for (auto& e : effects_) e->after_update(Stage::predictor, time_, dt, p_);
 
   // corrector: rates at t_n + dt/2, full step from t_n
+  if (mdbc()) place_ghosts<Dim>();
   if (!list_still_covers<Dim>()) sort_by_cell<Dim>(true);
   compute_rates<Dim>();
   bool finite = true;
@@ -356,6 +415,7 @@ SimulationState Simulation::save() const {
   s.reals["last_dt"] = {last_dt_};
   // the run goes on with the list it had, so a resumed run repeats the uninterrupted one exactly
   if (!list_position_.empty()) s.reals["list_position"] = list_position_;
+  if (!ghost_list_position_.empty()) s.reals["ghost_list_position"] = ghost_list_position_;
   s.integers["kind"].assign(p_.kind.begin(), p_.kind.end());
   s.integers["body"].assign(p_.body.begin(), p_.body.end());
   s.integers["id"].assign(p_.id.begin(), p_.id.end());
@@ -397,6 +457,7 @@ void Simulation::restore(const SimulationState& s) {
   }
   last_dt_ = reals("last_dt").at(0);
   list_position_.clear();
+  ghost_list_position_.clear();
   if (auto it = s.reals.find("list_position");
       it != s.reals.end() && it->second.size() == p_.position.size()) {
     // rebuild the saved run's list from the positions it was built on; the particles are still
@@ -407,6 +468,22 @@ void Simulation::restore(const SimulationState& s) {
       sort_by_cell<2>(false);
     else
       sort_by_cell<3>(false);
+    // mdbc: the ghost list from the ghost nodes it was built on (the body poses of that build)
+    if (auto g = s.reals.find("ghost_list_position");
+        mdbc() && g != s.reals.end() && g->second.size() == p_.position.size()) {
+      ghost_list_position_ = g->second;
+      if (p_.dim == 2)
+        build_ghost_list<2>(cells2_, p_.position.data(), p_.kind.data(),
+                            ghost_list_position_.data(), n, 2.0 * settings_.h + skin(),
+                            ghost_list_);
+      else
+        build_ghost_list<3>(cells3_, p_.position.data(), p_.kind.data(),
+                            ghost_list_position_.data(), n, 2.0 * settings_.h + skin(),
+                            ghost_list_);
+    } else if (mdbc()) {
+      ghost_list_position_.clear();  // the first step builds both lists
+      list_position_.clear();
+    }
     permute(current, order_, p_.dim, scratch_real_);
     p_.position = std::move(current);
   }
@@ -417,6 +494,8 @@ void Simulation::restore(const SimulationState& s) {
     return it == s.reals.end() ? std::vector<double>{} : it->second;
   };
   for (auto& b : bodies_) b.motion->restore(optional_reals("body." + b.name));
+  for (std::size_t b = 0; b < bodies_.size(); ++b)
+    body_rotation_[b] = bodies_[b].motion->pose().rotation;
   for (std::size_t e = 0; e < effects_.size(); ++e)
     effects_[e]->restore(optional_reals(fmt::format("effect.{}.{}", e, effects_[e]->name())));
 }

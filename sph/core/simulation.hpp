@@ -26,6 +26,11 @@ class SimulationError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// How boundary particles get their density (DESIGN.md "Boundaries"): dbc, the continuity
+// equation as the fluid (Crespo et al. 2007); mdbc, extrapolated from the fluid around a ghost
+// node mirrored through the wall (sph/core/mdbc.hpp).
+enum class BoundaryCondition { dbc, mdbc };
+
 struct SolverSettings {
   int dim = 2;
   double dp = 0.0;                                   // m, initial particle spacing
@@ -36,7 +41,8 @@ struct SolverSettings {
   double cfl = 0.2;                                  // Courant number
   double dt_floor_factor = 0.05;                     // dt >= dt_floor_factor h / c0
   std::array<double, 3> grid_lower{}, grid_upper{};  // region the cell grid covers
-  double mass() const;                               // rho0 dp^dim, the same for every particle
+  BoundaryCondition boundary = BoundaryCondition::dbc;
+  double mass() const;  // rho0 dp^dim, the same for every particle
 };
 
 // A body: its particles (a contiguous id range, created together) and its motion.
@@ -58,8 +64,12 @@ struct SimulationState {
 class Simulation {
  public:
   // `particles` in creation order (id = index); every body particle's id lies in its body's range.
+  // With settings.boundary == mdbc, `ghost_offset` holds for every particle (by id, 3 world
+  // components each, zero for fluid) the offset to its ghost node at t = 0; the offsets of a
+  // moving body turn with it.
   Simulation(SolverSettings settings, Particles particles, std::vector<Body> bodies,
-             std::vector<std::unique_ptr<ParticleEffect>> effects);
+             std::vector<std::unique_ptr<ParticleEffect>> effects,
+             std::vector<double> ghost_offset = {});
   ~Simulation();
   Simulation(Simulation&&) noexcept;
   Simulation& operator=(Simulation&&) noexcept;
@@ -94,6 +104,9 @@ class Simulation {
   double time_step() const;
   template <int Dim>
   void move_bodies(Stage stage, double dt);
+  template <int Dim>
+  void place_ghosts();
+  bool mdbc() const { return settings_.boundary == BoundaryCondition::mdbc; }
 
   SolverSettings settings_;
   Particles p_;
@@ -115,6 +128,12 @@ class Simulation {
   // particle has moved half a skin from there (then re-sort and rebuild); empty = no list yet
   std::vector<double> list_position_;
   long long list_builds_ = 0;
+  // mDBC: ghost offsets by id (3 per particle, t = 0), each body's current rotation, the ghost
+  // nodes (sorted, dim per particle), the fluid around them and where they were at its build
+  std::vector<double> ghost_offset_;
+  std::vector<Eigen::Matrix3d> body_rotation_;
+  std::vector<double> ghost_, ghost_list_position_;
+  NeighbourList ghost_list_;
   PairLoopFunction<2> loop2_ = nullptr;
   PairLoopFunction<3> loop3_ = nullptr;
 

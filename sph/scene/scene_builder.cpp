@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "sph/bodies/body_probe.hpp"
+#include "sph/geometry/ghost_node.hpp"
 #include "sph/probes/global_probes.hpp"
 #include "sph/probes/point_probes.hpp"
 #include "sph/scene/scene.hpp"
@@ -93,6 +94,7 @@ Scene build_scene(input::Dictionary& dictionary) {
   const double coefh = domain.number("coefh", 1.2, Range::closed(0.5, 3.0));
   const double h = coefh * std::sqrt(static_cast<double>(dim)) * dp;
   const long long max_particles = domain.integer("max_particles", 5'000'000, Range::positive());
+  const std::string boundary = domain.choice("boundary", {"dbc", "mdbc"}, "dbc");
 
   // ---- tank ----
   Section tank = root.section("tank");
@@ -258,6 +260,7 @@ Scene build_scene(input::Dictionary& dictionary) {
   settings.model = effects.pair_model;
   settings.cfl = time.number("cfl", 0.2, Range::open_closed(0.0, 1.0));
   settings.dt_floor_factor = time.number("dt_floor", 0.05, Range::closed(0.0, 1.0));
+  settings.boundary = boundary == "mdbc" ? BoundaryCondition::mdbc : BoundaryCondition::dbc;
 
   dictionary.check_all_used();
 
@@ -349,8 +352,43 @@ Scene build_scene(input::Dictionary& dictionary) {
     settings.grid_upper[d] = tank_hi[d] + (layers + 1) * dp;
   }
   settings.grid_upper[dim - 1] += 0.5 * (tank_hi[udim - 1] - tank_lo[udim - 1]);
-  scene.simulation = std::make_unique<Simulation>(settings, std::move(particles), std::move(bodies),
-                                                  std::move(effects.particle_effects));
+  // mdbc: each boundary particle's ghost node, mirrored through the solid it belongs to (the
+  // tank's walls through the faces of its interior)
+  std::vector<double> ghost_offset;
+  if (settings.boundary == BoundaryCondition::mdbc) {
+    ghost_offset.assign(3 * particles.size(), 0.0);
+    auto world = [&](std::size_t i) {
+      const double* x = &particles.position[i * udim];
+      return dim == 2 ? Eigen::Vector3d(x[0], 0, x[1]) : Eigen::Vector3d(x[0], x[1], x[2]);
+    };
+    // a 2D shape is the y = 0 slice of a 3D one, so 2D boxes get a wide y extent
+    auto box_of = [&](const std::array<double, 3>& lo, const std::array<double, 3>& hi) {
+      constexpr double wide = 1e6;
+      return dim == 2 ? geometry::box({lo[0], -wide, lo[1]}, {hi[0], wide, hi[1]})
+                      : geometry::box({lo[0], lo[1], lo[2]}, {hi[0], hi[1], hi[2]});
+    };
+    const auto interior = box_of(scene.tank.lower, scene.tank.upper);
+    for (std::size_t bi = 0; bi < bodies.size(); ++bi) {
+      geometry::ShapePtr solid;
+      if (bi > 0) {
+        const auto& bp = pending[bi - 1].particles;
+        solid = bp.solid ? bp.solid : box_of(bp.solid_lower, bp.solid_upper);
+      }
+      const std::size_t first = static_cast<std::size_t>(bodies[bi].first_id);
+      for (std::size_t i = first; i < first + bodies[bi].count; ++i) {
+        const Eigen::Vector3d x = world(i);
+        Eigen::Vector3d off = Eigen::Vector3d::Zero();
+        if (bi == 0)
+          off = geometry::ghost_offset_into(*interior, x, dim);
+        else if (solid->sdf(x) < 0.0)
+          off = geometry::ghost_offset(*solid, x, dim);
+        for (int d = 0; d < 3; ++d) ghost_offset[3 * i + d] = off[d];
+      }
+    }
+  }
+  scene.simulation =
+      std::make_unique<Simulation>(settings, std::move(particles), std::move(bodies),
+                                   std::move(effects.particle_effects), std::move(ghost_offset));
   return scene;
 }
 
