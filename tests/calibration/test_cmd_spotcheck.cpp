@@ -30,7 +30,8 @@ TEST(WecSpotcheck, RunsSphAtTheRomOptimumAndItsMultiples) {
                            "--set domain.dp=0.2 --end-time 2 --periods 1 --threads 1 --no-plot " +
                            "--out " + dir.file("sc");
   const std::string log = dir.file("log.txt");
-  ASSERT_EQ(run_wec(args + " --factors 0.5,1", log), 0) << read(log);
+  // the two runs side by side
+  ASSERT_EQ(run_wec(args + " --factors 0.5,1 --jobs 2", log), 0) << read(log);
   const std::string out = read(log);
   const std::string json = read(dir.file("sc/spotcheck.json"));
   ASSERT_FALSE(json.empty()) << out;
@@ -64,6 +65,9 @@ TEST(WecSpotcheck, RunsSphAtTheRomOptimumAndItsMultiples) {
     return s.str();
   }();
   const std::string scene_half = dir.file("sc/runs/scenes/" + half + ".toml");
+  // each point reports its own run (the side-by-side runs are not mixed up)
+  EXPECT_NE(json.find("sc/runs/" + half + "\""), std::string::npos) << json;
+  EXPECT_LT(json.find("sc/runs/" + half + "\""), p1) << json;
   // each run's own output (progress and summary) is kept beside it
   const std::string run_log = read(dir.file("sc/runs/" + half + "/run.log"));
   EXPECT_NE(run_log.find("Ran "), std::string::npos) << run_log;

@@ -11,7 +11,9 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <mutex>
 #include <sstream>
+#include <thread>
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -46,7 +48,7 @@ struct SpotcheckOptions {
   double H = 0.25, T = 2.8, end_time = 0;
   std::vector<std::string> device_sets, scene_sets;
   std::vector<double> factors{0.5, 1.0, 2.0};
-  int periods = 3, threads = 1;
+  int periods = 3, threads = 1, jobs = 1;
   bool no_run = false, no_plot = false;
 };
 
@@ -154,6 +156,7 @@ int spotcheck(const SpotcheckOptions& o) {
   std::vector<Point> points;
   double steady = 0.0;
   const toml::table source_scene = toml::parse_file(o.scene);
+  // the scenes first (a scene error stops the command before any SPH), then the runs
   for (double f : o.factors) {
     const double C = opt.C_opt * f;
     std::vector<std::string> edits = o.scene_sets;
@@ -170,22 +173,67 @@ int spotcheck(const SpotcheckOptions& o) {
       throw input::InputError(fmt::format("{}: no body '{}' with a [bodies.pto] table (--float)",
                                           o.scene, o.float_body));
     steady = steady_from(scene, o, device.water.depth, device.water.gravity);
-    Point p{
-        f,  C, problem.power(C), 0, 0, 0, 0, 0, false, (fs::path(runs) / tag).string(), scene_file,
-        "", 0};
-    const auto t0 = std::chrono::steady_clock::now();
-    const calibration::RunRecord rec = calibration::obtain_run(
-        "'" + tag + "'", scene_file, p.dir, 0.0, false, launcher, version, std::cout, &p.reused);
-    p.wall = p.reused ? std::nan("") : seconds_since(t0);
+    points.push_back(Point{f, C, problem.power(C), 0, 0, 0, 0, 0, false,
+                           (fs::path(runs) / tag).string(), scene_file, "", 0});
+  }
+  // up to --jobs runs side by side, each its own `wec run` process; messages one at a time
+  std::vector<calibration::RunRecord> records(points.size());
+  std::vector<std::exception_ptr> errors(points.size());
+  std::mutex log_mutex;
+  std::size_t next = 0;
+  auto work = [&] {
+    for (;;) {
+      std::size_t k = 0;
+      {
+        const std::lock_guard lock(log_mutex);
+        if (next == points.size()) return;
+        k = next++;
+      }
+      Point& p = points[k];
+      const std::string tag = fs::path(p.dir).filename().string();
+      std::ostringstream msg;
+      const calibration::RunLauncher logged =
+          launcher ? calibration::RunLauncher(
+                         [&](const std::string& scene, const std::string& dir, bool resume) {
+                           {
+                             const std::lock_guard lock(log_mutex);
+                             std::cout << msg.str() << std::flush;
+                             msg.str("");
+                           }
+                           launcher(scene, dir, resume);
+                         })
+                   : calibration::RunLauncher{};
+      const auto t0 = std::chrono::steady_clock::now();
+      try {
+        records[k] = calibration::obtain_run("'" + tag + "'", p.scene, p.dir, 0.0, false, logged,
+                                             version, msg, &p.reused);
+      } catch (...) {
+        errors[k] = std::current_exception();
+      }
+      p.wall = p.reused ? std::nan("") : seconds_since(t0);
+      const std::lock_guard lock(log_mutex);
+      std::cout << msg.str() << std::flush;
+    }
+  };
+  {
+    std::vector<std::thread> pool;
+    const std::size_t jobs = std::min<std::size_t>(std::max(o.jobs, 1), points.size());
+    for (std::size_t j = 1; j < jobs; ++j) pool.emplace_back(work);
+    work();
+    for (auto& t : pool) t.join();
+  }
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    Point& p = points[k];
     const calibration::MeanPower mp =
-        calibration::mean_pto_power(rec, o.float_body, o.T, o.periods);
+        calibration::mean_pto_power(records[k], o.float_body, o.T, o.periods);
     p.P_sph = mp.power;
     p.t0 = mp.t0;
     p.t1 = mp.t1;
     p.periods = mp.periods;
     p.source = mp.source;
-    p.dp = rec.dp;
-    points.push_back(p);
+    p.dp = records[k].dp;
   }
 
   // ---- report ----
@@ -324,6 +372,11 @@ void register_spotcheck_commands(CLI::App& app) {
       ->capture_default_str();
   c->add_option("--runs", o->runs, "SPH run folders (default OUT/runs); matching runs are reused");
   c->add_option("--threads", o->threads, "threads per SPH run")->capture_default_str();
+  c->add_option("--jobs", o->jobs,
+                "SPH runs made side by side, each its own process (3D runs gain only x1.3 "
+                "from a second thread, docs/PERFORMANCE.md: on 2 cores use --jobs 3)")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
   c->add_flag("--no-run", o->no_run, "use only existing SPH runs; a missing run is an error");
   c->add_flag("--no-plot", o->no_plot, "skip the PNG");
   c->callback([o] {
