@@ -84,6 +84,8 @@ int run_scene(const RunOptions& opt) {
 
   // ---- output: a new run, or the continuation of one ----
   double next_series = 0.0, next_snapshot = 0.0;
+  // wall time of the sittings before this one (a resumed run reports its whole cost)
+  double wall_before = 0.0;
   std::optional<io::RunWriter> writer;
   const double t_start_run = [&] {
     if (opt.resume.empty()) {
@@ -98,6 +100,8 @@ int run_scene(const RunOptions& opt) {
     sim.restore(from_checkpoint(ck));
     next_series = ck.reals.at("output.next_series").at(0);
     next_snapshot = ck.reals.at("output.next_snapshot").at(0);
+    if (auto it = ck.reals.find("output.wall_seconds"); it != ck.reals.end() && !it->second.empty())
+      wall_before = it->second[0];
     writer.emplace(io::RunWriter::resume(dir, ck.time));
     return ck.time;
   }();
@@ -117,11 +121,15 @@ int run_scene(const RunOptions& opt) {
       next_snapshot = next_on_grid(t, out.snapshot_interval);
     }
   };
+  auto wall0 = std::chrono::steady_clock::now();
   auto checkpoint = [&] {
     writer->flush();
     io::Checkpoint ck = to_checkpoint(sim.save());
     ck.reals["output.next_series"] = {next_series};
     ck.reals["output.next_snapshot"] = {next_snapshot};
+    ck.reals["output.wall_seconds"] = {
+        wall_before +
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count()};
     io::write_checkpoint(dir, ck);
   };
 
@@ -139,7 +147,7 @@ int run_scene(const RunOptions& opt) {
   // ---- the run ----
   io::install_stop_handlers();
   io::ProgressReporter progress(end_time, opt.quiet);
-  const auto wall0 = std::chrono::steady_clock::now();
+  wall0 = std::chrono::steady_clock::now();
   auto last_checkpoint = wall0;
   const long long step0 = sim.steps();
   int stopped_by = 0;
@@ -168,7 +176,7 @@ int run_scene(const RunOptions& opt) {
   const double rate = wall > 0.0 ? static_cast<double>(steps) * sim.particles().size() / wall : 0.0;
   writer->set_attribute("end_time", sim.time());
   writer->set_attribute("steps", static_cast<double>(sim.steps()));
-  writer->set_attribute("wall_seconds", wall);
+  writer->set_attribute("wall_seconds", wall_before + wall);  // every sitting of the run
   writer->set_attribute("threads", static_cast<double>(threads));
   writer->set_attribute("particle_steps_per_second", rate);
   writer->flush();

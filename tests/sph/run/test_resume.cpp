@@ -29,6 +29,19 @@ std::vector<double> read_series(const std::filesystem::path& h5, const std::stri
   return out;
 }
 
+double read_wall_seconds(const std::filesystem::path& h5) {
+  double v = -1.0;
+  const hid_t f = H5Fopen(h5.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) return v;
+  if (H5Aexists(f, "wall_seconds") > 0) {
+    const hid_t a = H5Aopen(f, "wall_seconds", H5P_DEFAULT);
+    H5Aread(a, H5T_NATIVE_DOUBLE, &v);
+    H5Aclose(a);
+  }
+  H5Fclose(f);
+  return v;
+}
+
 }  // namespace
 
 TEST(Resume, ResumedRunEqualsUninterrupted) {
@@ -45,9 +58,13 @@ TEST(Resume, ResumedRunEqualsUninterrupted) {
   auto r2 =
       run_wec("run " + scene + common + " --end-time 0.0152 --out '" + part.string() + "'", dir);
   ASSERT_EQ(r2.status, 0) << r2.err;
+  const double part_wall = read_wall_seconds(part / "run.h5");
+  ASSERT_GT(part_wall, 0.0);
   auto r3 =
       run_wec("run " + scene + common + " --end-time 0.03 --resume '" + part.string() + "'", dir);
   ASSERT_EQ(r3.status, 0) << r3.err;
+  // the continued run's wall time counts the first sitting too
+  EXPECT_GT(read_wall_seconds(part / "run.h5"), part_wall);
   for (const char* channel : {"time", "front_x", "kinetic_energy", "density_max"}) {
     const auto a = read_series(whole / "run.h5", channel);
     const auto b = read_series(part / "run.h5", channel);
