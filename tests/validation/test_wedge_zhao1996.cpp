@@ -11,8 +11,8 @@
 //    before the keel reaches it (the force passes 100 N on 0.2 m 1.3 and 0.5 ms before keel
 //    contact at dp = 0.01 and 0.005 m, about 0.7 dp/V), which adds about 22% to F(2.5 ms) at
 //    this dp, and the digitised data carry +-250 N (18% of 1400 N).
-// Why not CI: 121 000 particles x about 2200 steps (304 s single-threaded on the shared machine
-// at load 3). 2.5 ms within 15% is not reached by a finer dp or another boundary at a cost this
+// Why not CI: 121 000 particles x about 2200 steps (234 s single-threaded on the shared machine
+// beside two other runs). 2.5 ms within 15% is not reached by a finer dp or another boundary at a cost this
 // machine can pay (force within +-10% noise there, lead first order in dp; mDBC and coefh 1.0
 // measured): docs/VALIDATION.md.
 #include <gtest/gtest.h>
