@@ -30,8 +30,11 @@ struct TaitEos {
 
 // (1 + x)^(1/gamma) - 1: the relative density change for a pressure change x B, which the
 // Fourtakas et al. (2019) density diffusion needs for every fluid pair. In tank scenes
-// |x| = rho0 g |z_ij| / B < 1e-2 (c0 >= 10 sqrt(g H), |z_ij| < 2h), where a 5-term binomial
-// series is exact to 1e-11 relative; std::pow there took a third of the 2D dam break's run time.
+// |x| = rho0 g |z_ij| / B = gamma g |z_ij| / c0^2 reaches 0.02 (c0 = 10 sqrt(g H), |z_ij| < 2h:
+// the 3D float cases at dp 0.2 m), so an 8-term binomial series covers |x| < 0.05 (exact there to
+// about 3e-12 relative). std::pow took a third of the 2D dam break's run time; with the series
+// only below 0.01 it still took 13% of a 3D float run's, and this form runs that case 9% faster
+// (docs/PERFORMANCE.md).
 class TaitRootMinusOne {
  public:
   explicit TaitRootMinusOne(double gamma) : a_(1.0 / gamma) {
@@ -43,14 +46,17 @@ class TaitRootMinusOne {
   }
   double operator()(double x) const {
     if (!(std::abs(x) < kSeriesLimit)) return std::pow(std::fmax(1.0 + x, 0.0), a_) - 1.0;
-    double sum = coeff_[kTerms - 1];
-    for (int n = kTerms - 2; n >= 0; --n) sum = sum * x + coeff_[n];
-    return sum * x;
+    // Estrin's scheme: four dependent multiply-adds instead of Horner's eight (the pair loop
+    // waits on this chain)
+    const double x2 = x * x, x4 = x2 * x2;
+    const double p01 = coeff_[0] + coeff_[1] * x, p23 = coeff_[2] + coeff_[3] * x;
+    const double p45 = coeff_[4] + coeff_[5] * x, p67 = coeff_[6] + coeff_[7] * x;
+    return x * ((p01 + x2 * p23) + x4 * (p45 + x2 * p67));
   }
-  static constexpr double kSeriesLimit = 1e-2;
+  static constexpr double kSeriesLimit = 0.05;
 
  private:
-  static constexpr int kTerms = 5;
+  static constexpr int kTerms = 8;
   double a_;
   double coeff_[kTerms];
 };

@@ -12,13 +12,14 @@ TEST(TaitRootMinusOne, SeriesEqualsPowInsideItsRange) {
   for (double gamma : {7.0, 1.0, 3.5}) {
     const TaitRootMinusOne f(gamma);
     double worst = 0.0;
-    for (double x = -0.0099; x < 0.0099; x += 1.3e-5) {
-      const double exact = std::pow(1.0 + x, 1.0 / gamma) - 1.0;
+    for (double x = -0.0499; x < 0.0499; x += 1.3e-5) {
+      // expm1(log1p(x)/gamma) has no "- 1" cancellation: accurate relative to the change
+      const double exact = std::expm1(std::log1p(x) / gamma);
       const double scale = std::max(std::abs(exact), 1e-300);
       worst = std::max(worst, std::abs(f(x) - exact) / scale);
     }
-    // relative to the density change itself, not to rho0: round-off of pow's "- 1" dominates
-    EXPECT_LT(worst, 1e-10) << "gamma " << gamma;
+    // relative to the density change itself, not to rho0
+    EXPECT_LT(worst, 1e-11) << "gamma " << gamma;
   }
 }
 
@@ -28,7 +29,7 @@ TEST(TaitRootMinusOne, FallsBackToPowOutsideAndInvertsTheEos) {
   EXPECT_DOUBLE_EQ(f(-2.0), -1.0);  // below vacuum pressure: density 0, not NaN
   EXPECT_EQ(f(0.0), 0.0);
   TaitEos eos{1000.0, 20.0, 7.0};
-  const double p = 1234.5;  // Pa, x = p / B = 0.0216 (pow branch) and p / 10 (series)
+  const double p = 4321.5;  // Pa, x = p / B = 0.0756 (pow branch) and p / 10 (series)
   for (double pp : {p, p / 10.0})
     EXPECT_NEAR(eos.rho0 * (1.0 + f(pp / eos.b())), eos.density(pp), 1e-11 * eos.rho0);
 }
