@@ -12,9 +12,8 @@
 //    contact at dp = 0.01 and 0.005 m, about 0.7 dp/V), which adds about 22% to F(2.5 ms) at
 //    this dp, and the digitised data carry +-250 N (18% of 1400 N).
 // Why not CI: 121 000 particles x about 2200 steps (234 s single-threaded on the shared machine
-// beside two other runs). 2.5 ms within 15% is not reached by a finer dp or another boundary at a cost this
-// machine can pay (force within +-10% noise there, lead first order in dp; mDBC and coefh 1.0
-// measured): docs/VALIDATION.md.
+// beside two other runs). 2.5 ms within 15% needs dp ~ 0.0019 m (first-order convergence of the
+// force there: +40% at dp 0.005, +19% at 0.0025, +7.8% at 0.0018, docs/VALIDATION.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
