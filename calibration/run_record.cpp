@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include <fmt/format.h>
+#include <toml++/toml.h>
 
 #include "calibration/calibration_error.hpp"
 #include "sph/io/hdf5_handle.hpp"
@@ -29,6 +30,26 @@ std::vector<double> RunRecord::sum(const std::vector<std::string>& names) const 
   return out;
 }
 
+bool RunRecord::finished() const {
+  if (std::isnan(wall_seconds)) return false;
+  return !(end_time < target_end_time * (1.0 - 1e-9));  // NaN on either side: the summary decides
+}
+
+namespace {
+
+// The stored scene is the file's text, with --set edits only listed in comments.
+double scene_end(const std::string& scene) {
+  if (scene.find("# --set ") != std::string::npos) return std::nan("");
+  try {
+    return toml::parse(std::string_view(scene))["time"]["end"].value<double>().value_or(
+        std::nan(""));
+  } catch (const toml::parse_error&) {
+    return std::nan("");
+  }
+}
+
+}  // namespace
+
 RunRecord read_run_record(const std::string& path) {
   namespace fs = std::filesystem;
   RunRecord r;
@@ -49,8 +70,10 @@ RunRecord read_run_record(const std::string& path) {
     r.rho0 = h5::read_double_attribute(root, "rho0", r.file);
     for (auto [name, value] :
          {std::pair{"wall_seconds", &r.wall_seconds}, std::pair{"threads", &r.threads},
-          std::pair{"particle_steps_per_second", &r.particle_steps_per_second}})
+          std::pair{"particle_steps_per_second", &r.particle_steps_per_second},
+          std::pair{"end_time", &r.end_time}, std::pair{"target_end_time", &r.target_end_time}})
       if (H5Aexists(root, name) > 0) *value = h5::read_double_attribute(root, name, r.file);
+    if (std::isnan(r.target_end_time)) r.target_end_time = scene_end(r.scene);
     h5::Handle series = h5::open_group(file, "series", r.file);
     r.time = h5::read_doubles(series, "time", r.file);
     for (const auto& name : h5::children(series, r.file)) {

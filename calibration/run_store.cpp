@@ -77,12 +77,12 @@ RunRecord obtain_run(const std::string& label, const std::string& scene_file,
           "run {}: {} cannot be reused: {}; remove that folder to rerun it, or point the runs "
           "folder elsewhere",
           label, h5, why));
-    if (!std::isnan(rec.wall_seconds)) {
+    if (rec.finished()) {
       if (reused) *reused = true;
       log << fmt::format("  {:<24} reused  {}\n", label, h5);
       return rec;
     }
-    // stopped before its end (the summary attributes are written last)
+    // stopped before its end: killed (no summary) or stopped by a signal (end_time short)
     const std::string checkpoint = (fs::path(directory) / "checkpoint.h5").string();
     if (!fs::exists(checkpoint))
       throw CalibrationError(fmt::format(
@@ -115,6 +115,10 @@ RunRecord obtain_run(const std::string& label, const std::string& scene_file,
   if (std::isnan(rec.wall_seconds))
     throw CalibrationError(
         fmt::format("run {}: the SPH run ended without its end-of-run summary in {}", label, h5));
+  if (!rec.finished())
+    throw CalibrationError(
+        fmt::format("run {}: the SPH run stopped at t = {:.4g} s of {:.4g} s ({})", label,
+                    rec.end_time, rec.target_end_time, h5));
   if (reused) *reused = false;
   return rec;
 }

@@ -51,19 +51,26 @@ inline std::string scene_text(const std::string& name) {
 }
 
 // One run.h5 under dir/runs/name with the given channels, rows from `row(t)`; `finished` false
-// leaves out the end-of-run summary, as a run stopped half-way does.
+// leaves out the end-of-run summary, as a killed run does; `stopped_at` writes the summary of a
+// run stopped by a signal there, short of `end`.
 inline void write_run(const std::string& dir, const std::string& name, const Truth& truth,
                       const std::vector<std::string>& channels, double end, double dt,
-                      const std::function<std::vector<double>(double)>& row, bool finished = true) {
+                      const std::function<std::vector<double>(double)>& row, bool finished = true,
+                      double stopped_at = std::nan("")) {
   std::vector<wec::sph::io::Channel> ch;
   for (const auto& c : channels) ch.push_back({c, c.find("eta") != std::string::npos ? "m" : "-"});
   auto w = wec::sph::io::RunWriter::create(
       dir + "/runs/" + name, {scene_text(name), truth.version, 2, truth.dp, 0.034, 50, 1000}, ch);
-  for (int i = 0; i * dt <= end + 1e-12; ++i) {
+  const double last = std::isnan(stopped_at) ? end : stopped_at;
+  for (int i = 0; i * dt <= last + 1e-12; ++i) {
     const double t = i * dt;
     w.append(t, row(t));
   }
-  if (finished) w.set_attribute("wall_seconds", 1.0);  // a finished `wec run` writes it last
+  if (finished) {  // as `wec run` writes its summary
+    w.set_attribute("wall_seconds", 1.0);
+    w.set_attribute("end_time", last);
+    w.set_attribute("target_end_time", end);
+  }
   w.flush();
 }
 

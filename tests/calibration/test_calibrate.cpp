@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 #include <thread>
@@ -11,6 +12,7 @@
 #include <toml++/toml.h>
 
 #include "calibration/calibration_error.hpp"
+#include "calibration/run_record.hpp"
 #include "tests/calibration/synthetic_noise.hpp"
 #include "tests/calibration/synthetic_plan.hpp"
 #include "tests/sph/io/temp_dir.hpp"
@@ -189,6 +191,62 @@ TEST(Calibrate, AnUnfinishedRunIsContinuedFromItsCheckpoint) {
         plan, [](const std::string&, const std::string&, bool) {}, truth.version, log);
   });
   EXPECT_NE(unfinished.find("without its end-of-run summary"), std::string::npos) << unfinished;
+}
+
+// A run stopped by SIGTERM writes its summary too (wall time, end_time short of the target): it
+// must be continued, not fitted as if complete (the 3D plan reused two such runs, 8.9 s of 11.2).
+TEST(Calibrate, ARunStoppedByASignalIsContinuedNotReused) {
+  TempDir dir("calibrate_stopped");
+  const synthetic::Truth truth;
+  synthetic::write_synthetic_calibration(dir.str(), truth);
+  const CalibrationPlan plan = read_calibration_plan(dir.file("plan.toml"));
+  const std::string run = dir.file("runs/decay_150");
+  std::filesystem::copy_file(run + "/run.h5", dir.file("finished.h5"));
+  synthetic::write_run(
+      dir.str(), "decay_150", truth, {"float.theta"}, 1.0, 0.01,
+      [](double) { return std::vector<double>{0.0}; }, true, 0.6);
+  const RunRecord stopped = read_run_record(run);
+  EXPECT_FALSE(stopped.finished());
+  EXPECT_DOUBLE_EQ(stopped.end_time, 0.6);
+  EXPECT_FALSE(std::isnan(stopped.wall_seconds));
+  std::ostringstream log;
+  EXPECT_NE(message_of([&] { obtain_runs(plan, {}, truth.version, log); }).find("no checkpoint"),
+            std::string::npos);
+  synthetic::write_file(run + "/checkpoint.h5", "stands for a checkpoint");
+  int resumed = 0;
+  const RunLauncher resume = [&](const std::string&, const std::string& out, bool again) {
+    EXPECT_TRUE(again);
+    ++resumed;
+    std::filesystem::copy_file(dir.file("finished.h5"), out + "/run.h5",
+                               std::filesystem::copy_options::overwrite_existing);
+  };
+  obtain_runs(plan, resume, truth.version, log);
+  EXPECT_EQ(resumed, 1);
+  EXPECT_TRUE(read_run_record(run).finished());
+}
+
+// Files written before `target_end_time` existed: the scene's [time] end stands for it, unless
+// the run had --set edits (only listed in comments, so the file's end may not be the run's).
+TEST(RunRecord, FilesWithoutTargetEndTimeCompareWithTheScenesEnd) {
+  TempDir dir("run_record_scene_end");
+  auto write = [&](const std::string& name, const std::string& scene) {
+    auto w = wec::sph::io::RunWriter::create(dir.file(name), {scene, "v", 3, 0.2, 0.4, 50, 1000},
+                                             {{"float.theta", "rad"}});
+    const std::vector<double> row{0.0};
+    w.append(0.0, row);
+    w.append(8.9, row);
+    w.set_attribute("wall_seconds", 10.0);
+    w.set_attribute("end_time", 8.9);
+    w.flush();
+  };
+  write("short", "[time]\nend = 11.2\n");
+  write("whole", "[time]\nend = 8.9\n");
+  write("edited", "# --set time.end=8.9\n[time]\nend = 11.2\n");
+  write("no_end", "[case]\nname = \"x\"\n");
+  EXPECT_FALSE(read_run_record(dir.file("short")).finished());
+  EXPECT_TRUE(read_run_record(dir.file("whole")).finished());
+  EXPECT_TRUE(read_run_record(dir.file("edited")).finished());
+  EXPECT_TRUE(read_run_record(dir.file("no_end")).finished());
 }
 
 TEST(Calibrate, MissingRunsAreMadeSideBySideWithJobs) {

@@ -175,6 +175,7 @@ int run_scene(const RunOptions& opt) {
   const long long steps = sim.steps() - step0;
   const double rate = wall > 0.0 ? static_cast<double>(steps) * sim.particles().size() / wall : 0.0;
   writer->set_attribute("end_time", sim.time());
+  writer->set_attribute("target_end_time", end_time);  // end_time short of it: stopped early
   writer->set_attribute("steps", static_cast<double>(sim.steps()));
   writer->set_attribute("wall_seconds", wall_before + wall);  // every sitting of the run
   writer->set_attribute("threads", static_cast<double>(threads));
