@@ -10,3 +10,6 @@ set_tests_properties(HardCases.FloatOnItsEndStopLeavesAndReentersTheExtremeWave2
                      PROPERTIES COST 60)
 set_tests_properties(BodyScenes.HingedFloatStaysAtItsStillWaterEquilibrium2D PROPERTIES COST 60)
 set_tests_properties(ForcedOscillation.RadiationMomentHasAStableFirstHarmonic2D PROPERTIES COST 45)
+# the Zhao wedge at dp = 0.0018 m: 906 000 particles, about 2 h single-threaded here
+set_tests_properties(WedgeZhao1996.ForceWithinFifteenPercentFromTwoAndAHalfMillisecondsAtFineDp
+                     PROPERTIES TIMEOUT 14400)

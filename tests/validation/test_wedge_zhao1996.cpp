@@ -1,19 +1,18 @@
 // Validation (ctest -L validation): the free drop of the 30-degree wedge of Zhao, Faltinsen &
-// Aarsnes (1996) (cases/wedge_drop_zhao1996_2d.toml, boundary layers along the sides) at
-// dp = 0.005 m against ../shared/validation/wedge_zhao1996_drop_30deg.csv, before flow separation
-// (t < 14 ms after keel contact):
+// Aarsnes (1996) (cases/wedge_drop_zhao1996_2d.toml, boundary layers along the sides) against
+// ../shared/validation/wedge_zhao1996_drop_30deg.csv, before flow separation (t < 14 ms after keel
+// contact):
 //  - the drop velocity within 15% of the measured one (2.5 <= t < 14 ms);
 //  - for 5 <= t < 14 ms the vertical force on the 0.2 m measuring section (0.2 m x the per-metre
 //    force) no more than 15% below the measured force and no more than 15% above the paper's
 //    fully nonlinear 2-D result: the measured section sits on a 1 m rig, and from 10 ms on the
 //    2-D theory exceeds the measurement by 22-27% (3-D flow), so a 2-D model is held to that band;
-//  - at 2.5 ms (penetration 3 dp) within 50% of the measured force: the DBC body feels the water
-//    before the keel reaches it (the force passes 100 N on 0.2 m 1.3 and 0.5 ms before keel
-//    contact at dp = 0.01 and 0.005 m, about 0.7 dp/V), which adds about 22% to F(2.5 ms) at
-//    this dp, and the digitised data carry +-250 N (18% of 1400 N).
-// Why not CI: 121 000 particles x about 2200 steps (234 s single-threaded on the shared machine
-// beside two other runs). 2.5 ms within 15% needs dp ~ 0.0019 m (first-order convergence of the
-// force there: +40% at dp 0.005, +19% at 0.0025, +7.8% at 0.0018, docs/VALIDATION.md).
+//  - at 2.5 ms (penetration 3 dp at dp = 0.005 m): the DBC body feels the water before the keel
+//    reaches it (the force passes 100 N on 0.2 m 0.54 / 0.19 ms before keel contact at dp = 0.005
+//    / 0.0025 m), which adds a first-order error to F(2.5 ms): +40% at dp 0.005, +19% at 0.0025.
+//    So at dp = 0.005 m (234 s here) the force there is held within 50%, and at dp = 0.0018 m
+//    (906 000 particles, about 2 h single-threaded here) within the 15%.
+// Why not CI: the run times above. Measured results: docs/VALIDATION.md, wedge section.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -60,12 +59,12 @@ double interp(const std::vector<double>& x, const std::vector<double>& y, double
     if (x[i] >= at) return y[i - 1] + (y[i] - y[i - 1]) * (at - x[i - 1]) / (x[i] - x[i - 1]);
   return y.back();
 }
-}  // namespace
 
-TEST(WedgeZhao1996, VelocityAndForceBeforeFlowSeparation) {
+// The drop at `dp`; before 5 ms the force is held within `early` of the measured one.
+void check_drop(const std::string& dp, double early) {
   st::SingleThread one;
   auto d = wec::input::Dictionary::from_file(st::case_file("wedge_drop_zhao1996_2d.toml"));
-  d->set("domain.dp=0.005");
+  d->set("domain.dp=" + dp);
   d->set("time.end=0.0175");  // 14.2 ms after keel contact
   Scene scene = build_scene(*d);
   const auto s = st::run(scene, scene.end_time, 0.0001);
@@ -90,7 +89,7 @@ TEST(WedgeZhao1996, VelocityAndForceBeforeFlowSeparation) {
           r.t_ms, f, r.force, 100.0 * (f / r.force - 1.0), r.nonlinear,
           100.0 * (f / r.nonlinear - 1.0));
       if (r.t_ms < 5.0) {
-        EXPECT_NEAR(f / r.force, 1.0, 0.5) << "force at " << r.t_ms << " ms";
+        EXPECT_NEAR(f / r.force, 1.0, early) << "force at " << r.t_ms << " ms";
       } else {
         EXPECT_GE(f, 0.85 * r.force) << "force at " << r.t_ms << " ms";
         EXPECT_LE(f, 1.15 * r.nonlinear) << "force at " << r.t_ms << " ms";
@@ -105,4 +104,14 @@ TEST(WedgeZhao1996, VelocityAndForceBeforeFlowSeparation) {
     }
   }
   EXPECT_GE(checked, 8);
+}
+}  // namespace
+
+TEST(WedgeZhao1996, VelocityAndForceBeforeFlowSeparation) {
+  check_drop("0.005", 0.5);
+}
+
+// At dp = 0.0018 m the contact lead is small enough for the 15% at 2.5 ms too.
+TEST(WedgeZhao1996, ForceWithinFifteenPercentFromTwoAndAHalfMillisecondsAtFineDp) {
+  check_drop("0.0018", 0.15);
 }
