@@ -133,24 +133,19 @@ std::string run_scene_file(const CalibrationPlan& plan, const PlannedRun& run) {
   return file;
 }
 
-std::vector<ObtainedRun> obtain_runs(const CalibrationPlan& plan, const RunLauncher& launcher,
-                                     const std::string& code_version, std::ostream& log) {
-  std::vector<ObtainedRun> out(plan.runs.size());
-  std::vector<std::string> scenes;  // derived scene files written here, before any job starts
-  for (const auto& run : plan.runs) scenes.push_back(run_scene_file(plan, run));
-  // each missing run is its own process (wec run), so plan.jobs of them go side by side; the
-  // log is shared, one message at a time. After a failure no further run is started (a plan
-  // error must not cost hours of SPH first); the first failure in plan order is rethrown.
+std::vector<RunOutcome> obtain_runs_side_by_side(const std::vector<RunRequest>& requests, int jobs,
+                                                 double dp, bool same_commit,
+                                                 const RunLauncher& launcher,
+                                                 const std::string& code_version,
+                                                 std::ostream& log) {
+  std::vector<RunOutcome> out(requests.size());
   std::mutex log_mutex;
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
-  std::vector<std::exception_ptr> errors(plan.runs.size());
+  std::vector<std::exception_ptr> errors(requests.size());
   auto work = [&] {
-    for (std::size_t i = next++; i < plan.runs.size() && !failed; i = next++) {
-      const auto& run = plan.runs[i];
-      ObtainedRun& o = out[i];
-      o.planned = &run;
-      o.directory = (fs::path(plan.runs_directory) / run.name).string();
+    for (std::size_t i = next++; i < requests.size() && !failed; i = next++) {
+      const RunRequest& r = requests[i];
       std::ostringstream msg;
       auto say = [&] {
         const std::lock_guard lock(log_mutex);
@@ -165,9 +160,8 @@ std::vector<ObtainedRun> obtain_runs(const CalibrationPlan& plan, const RunLaunc
                 })
               : RunLauncher{};
       try {
-        o.record =
-            obtain_run(fmt::format("'{}' ({})", run.name, run.where), scenes[i], o.directory,
-                       plan.dp, plan.same_commit, logged_launcher, code_version, msg, &o.reused);
+        out[i].record = obtain_run(r.label, r.scene_file, r.directory, dp, same_commit,
+                                   logged_launcher, code_version, msg, &out[i].reused);
       } catch (...) {
         errors[i] = std::current_exception();
         failed = true;
@@ -175,14 +169,30 @@ std::vector<ObtainedRun> obtain_runs(const CalibrationPlan& plan, const RunLaunc
       say();
     }
   };
-  const std::size_t jobs =
-      std::min<std::size_t>(std::max(plan.jobs, 1), std::max<std::size_t>(plan.runs.size(), 1));
+  const std::size_t n =
+      std::min<std::size_t>(std::max(jobs, 1), std::max<std::size_t>(requests.size(), 1));
   std::vector<std::thread> pool;
-  for (std::size_t j = 1; j < jobs; ++j) pool.emplace_back(work);
+  for (std::size_t j = 1; j < n; ++j) pool.emplace_back(work);
   work();
   for (auto& t : pool) t.join();
   for (const auto& e : errors)
     if (e) std::rethrow_exception(e);
+  return out;
+}
+
+std::vector<ObtainedRun> obtain_runs(const CalibrationPlan& plan, const RunLauncher& launcher,
+                                     const std::string& code_version, std::ostream& log) {
+  // derived scene files are written here, before any job starts
+  std::vector<RunRequest> requests;
+  for (const auto& run : plan.runs)
+    requests.push_back({fmt::format("'{}' ({})", run.name, run.where), run_scene_file(plan, run),
+                        (fs::path(plan.runs_directory) / run.name).string()});
+  auto outcomes = obtain_runs_side_by_side(requests, plan.jobs, plan.dp, plan.same_commit, launcher,
+                                           code_version, log);
+  std::vector<ObtainedRun> out(plan.runs.size());
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] = {&plan.runs[i], requests[i].directory, outcomes[i].reused,
+              std::move(outcomes[i].record)};
   return out;
 }
 

@@ -35,13 +35,34 @@ bool same_version(const std::string& stored, const std::string& current, bool sa
 
 // One run: DIR/run.h5 reused when it was made from `scene_text` by a matching version (and, when
 // dp > 0, at that particle spacing), else made by `launcher` from `scene_file`. A matching run
-// that did not finish (no end-of-run summary: the process was stopped) is continued from
-// DIR/checkpoint.h5, so a plan's hours of SPH can span several sittings. `label` names the
-// run in messages. Throws CalibrationError on a mismatch (the reason and what to do) or failure.
+// that did not finish (killed without its end-of-run summary, or stopped by a signal short of
+// its end time: RunRecord::finished) is continued from DIR/checkpoint.h5, so a plan's hours of SPH
+// can span several sittings. `label` names the run in messages. Throws CalibrationError on a
+// mismatch (the reason and what to do) or failure.
 RunRecord obtain_run(const std::string& label, const std::string& scene_file,
                      const std::string& directory, double dp, bool same_commit,
                      const RunLauncher& launcher, const std::string& code_version,
                      std::ostream& log, bool* reused = nullptr);
+
+// One run to find or make (obtain_run's arguments that differ between runs).
+struct RunRequest {
+  std::string label, scene_file, directory;
+};
+struct RunOutcome {
+  RunRecord record;
+  bool reused = false;
+};
+
+// obtain_run for each request, in order, up to `jobs` missing runs made at the same time (each
+// its own `wec run` process; the launcher must allow concurrent calls); the log gets one run's
+// messages at a time. After a failure no further run is started (a plan error must not cost
+// hours of SPH first); once the started runs have finished, the first failure in request order
+// is rethrown.
+std::vector<RunOutcome> obtain_runs_side_by_side(const std::vector<RunRequest>& requests, int jobs,
+                                                 double dp, bool same_commit,
+                                                 const RunLauncher& launcher,
+                                                 const std::string& code_version,
+                                                 std::ostream& log);
 
 // The scene file a planned run is made from: its `scene`, or, when the plan or the run has scene
 // edits (`set`), the derived file <runs>/scenes/<name>.toml (written when it changed).

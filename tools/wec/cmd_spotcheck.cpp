@@ -11,9 +11,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <mutex>
-#include <sstream>
-#include <thread>
+#include <stdexcept>
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -176,54 +174,19 @@ int spotcheck(const SpotcheckOptions& o) {
     points.push_back(Point{f, C, problem.power(C), 0, 0, 0, 0, 0, false,
                            (fs::path(runs) / tag).string(), scene_file, "", 0});
   }
-  // up to --jobs runs side by side, each its own `wec run` process; messages one at a time
-  std::vector<calibration::RunRecord> records(points.size());
-  std::vector<std::exception_ptr> errors(points.size());
-  std::mutex log_mutex;
-  std::size_t next = 0;
-  auto work = [&] {
-    for (;;) {
-      std::size_t k = 0;
-      {
-        const std::lock_guard lock(log_mutex);
-        if (next == points.size()) return;
-        k = next++;
-      }
-      Point& p = points[k];
-      const std::string tag = fs::path(p.dir).filename().string();
-      std::ostringstream msg;
-      const calibration::RunLauncher logged =
-          launcher ? calibration::RunLauncher(
-                         [&](const std::string& scene, const std::string& dir, bool resume) {
-                           {
-                             const std::lock_guard lock(log_mutex);
-                             std::cout << msg.str() << std::flush;
-                             msg.str("");
-                           }
-                           launcher(scene, dir, resume);
-                         })
-                   : calibration::RunLauncher{};
-      const auto t0 = std::chrono::steady_clock::now();
-      try {
-        records[k] = calibration::obtain_run("'" + tag + "'", p.scene, p.dir, 0.0, false, logged,
-                                             version, msg, &p.reused);
-      } catch (...) {
-        errors[k] = std::current_exception();
-      }
-      p.wall = p.reused ? std::nan("") : seconds_since(t0);
-      const std::lock_guard lock(log_mutex);
-      std::cout << msg.str() << std::flush;
-    }
-  };
-  {
-    std::vector<std::thread> pool;
-    const std::size_t jobs = std::min<std::size_t>(std::max(o.jobs, 1), points.size());
-    for (std::size_t j = 1; j < jobs; ++j) pool.emplace_back(work);
-    work();
-    for (auto& t : pool) t.join();
+  // up to --jobs runs side by side, each its own `wec run` process
+  std::vector<calibration::RunRequest> requests;
+  for (const Point& p : points)
+    requests.push_back({"'" + fs::path(p.dir).filename().string() + "'", p.scene, p.dir});
+  const auto outcomes = calibration::obtain_runs_side_by_side(requests, o.jobs, 0.0, false,
+                                                              launcher, version, std::cout);
+  std::vector<calibration::RunRecord> records;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    records.push_back(outcomes[k].record);
+    points[k].reused = outcomes[k].reused;
+    // the time-step loop's wall time over every sitting of the run (docs/OUTPUT.md)
+    points[k].wall = outcomes[k].reused ? std::nan("") : outcomes[k].record.wall_seconds;
   }
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
   for (std::size_t k = 0; k < points.size(); ++k) {
     Point& p = points[k];
     const calibration::MeanPower mp =
