@@ -8,6 +8,10 @@
       natural period and damping of float.theta: least-squares damped-sinusoid fit (+ zero crossings)
   plot_validation.py zhao RUN_DIR... [--label ... --out fig.png]
       wedge V(t), force on 0.2 m vs the Zhao 1996 data (measured and the paper's 2-D nonlinear)
+  plot_validation.py forced RUN_DIR... [--body float --settle-periods 2 --periods 2]
+      forced pitch runs: first-harmonic impedance Z = R1/Θ of the fluid moment (R = -M_fluid):
+      B_eq = Im Z / ω (free of any hydrostatic model: the static moment is in phase with θ) and
+      Re Z = K_static - ω² I_a, before `wec calibrate` has the whole plan
 Prints one line per number; writes a PNG if --out is given.
 """
 import argparse
@@ -207,6 +211,29 @@ def zhao(a):
         fig.savefig(a.out, dpi=120)
 
 
+def forced(a):
+    import tomllib
+    for run in a.run:
+        with h5py.File(os.path.join(run, "run.h5"), "r") as f:
+            scene = tomllib.loads(f.attrs["scene"])
+        body = next(b for b in scene["bodies"] if b.get("name") == a.body) if isinstance(
+            scene["bodies"], list) else scene["bodies"][a.body]
+        T = float(body["prescribed"]["period"])
+        s = series(run)
+        t, th, m = s["time"], s[a.body + ".theta"], s[a.body + ".moment_fluid"]
+        w = 2 * np.pi / T
+        t0 = a.settle_periods * T
+        t1 = t0 + a.periods * T
+        if t[-1] < t1 - 1e-9:
+            print(f"{run}: ends at t = {t[-1]:.3f} s, before the window [{t0:.2f}, {t1:.2f}] s ends")
+            continue
+        sel = (t >= t0) & (t <= t1)
+        phasor = lambda x: 2 * np.trapz(x[sel] * np.exp(-1j * w * t[sel]), t[sel]) / (t1 - t0)
+        Z = -phasor(m) / phasor(th)
+        print(f"{run}: T = {T:g} s, theta_a = {abs(phasor(th)):.4f} rad, window [{t0:.2f}, {t1:.2f}] s: "
+              f"B_eq = {Z.imag / w:.5g} N.m.s/rad, Re Z = {Z.real:.5g} N.m/rad")
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = p.add_subparsers(dest="what", required=True)
@@ -232,8 +259,13 @@ def main():
     z.add_argument("--keel-z0", type=float, default=0.02, help="initial keel height above the water (m)")
     z.add_argument("--shared", default=os.path.join(os.path.dirname(__file__), "..", "..", "shared"))
     z.add_argument("--out")
+    fo = sub.add_parser("forced")
+    fo.add_argument("run", nargs="+")
+    fo.add_argument("--body", default="float")
+    fo.add_argument("--settle-periods", type=float, default=2.0, help="window starts after (periods)")
+    fo.add_argument("--periods", type=float, default=2.0, help="window length (periods)")
     a = p.parse_args()
-    {"wave-tank": wave_tank, "decay": decay, "zhao": zhao}[a.what](a)
+    {"wave-tank": wave_tank, "decay": decay, "zhao": zhao, "forced": forced}[a.what](a)
 
 
 if __name__ == "__main__":
