@@ -263,6 +263,13 @@ void RunWriter::set_attribute(const std::string& name, const std::string& value)
   state_->flush_file();
 }
 
+std::string RunWriter::string_attribute(const std::string& name) const {
+  h5::QuietErrors quiet;
+  h5::Handle root = h5::open_group(state_->file, "/", state_->h5_path);
+  if (H5Aexists(root, name.c_str()) <= 0) return {};
+  return h5::read_string_attribute(root, name, state_->h5_path);
+}
+
 void RunWriter::flush() {
   h5::QuietErrors quiet;
   state_->write_buffers();

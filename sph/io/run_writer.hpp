@@ -62,6 +62,8 @@ class RunWriter {
   // Root attributes (summary results); an existing attribute of that name is replaced.
   void set_attribute(const std::string& name, double value);
   void set_attribute(const std::string& name, const std::string& value);
+  // A root string attribute ("" when absent), e.g. the version of a resumed run's first sitting.
+  std::string string_attribute(const std::string& name) const;
   // Buffered rows to disk and H5Fflush: from here on a killed run still leaves a readable file.
   void flush();
 

@@ -103,6 +103,12 @@ int run_scene(const RunOptions& opt) {
     if (auto it = ck.reals.find("output.wall_seconds"); it != ck.reals.end() && !it->second.empty())
       wall_before = it->second[0];
     writer.emplace(io::RunWriter::resume(dir, ck.time));
+    // a run continued by other code names every version that made it (a strict calibration
+    // plan then does not take it for a run of one commit)
+    const std::string made_by = writer->string_attribute("version");
+    const std::string now = wec::version_string();
+    if (made_by != now && !made_by.ends_with(" + " + now))
+      writer->set_attribute("version", made_by + " + " + now);
     return ck.time;
   }();
 

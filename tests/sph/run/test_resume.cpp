@@ -4,6 +4,8 @@
 
 #include <hdf5.h>
 
+#include "sph/io/run_writer.hpp"
+#include "sph/version.hpp"
 #include "tests/sph/scene_run.hpp"
 #include "tests/sph/wec_process.hpp"
 
@@ -60,11 +62,16 @@ TEST(Resume, ResumedRunEqualsUninterrupted) {
   ASSERT_EQ(r2.status, 0) << r2.err;
   const double part_wall = read_wall_seconds(part / "run.h5");
   ASSERT_GT(part_wall, 0.0);
+  // as if an older build had made the first part
+  wec::sph::io::RunWriter::resume(part.string(), 1e9).set_attribute("version", "0.1.0 (older)");
   auto r3 =
       run_wec("run " + scene + common + " --end-time 0.03 --resume '" + part.string() + "'", dir);
   ASSERT_EQ(r3.status, 0) << r3.err;
   // the continued run's wall time counts the first sitting too
   EXPECT_GT(read_wall_seconds(part / "run.h5"), part_wall);
+  // and the file names both builds
+  EXPECT_EQ(wec::sph::io::RunWriter::resume(part.string(), 1e9).string_attribute("version"),
+            "0.1.0 (older) + " + wec::version_string());
   for (const char* channel : {"time", "front_x", "kinetic_energy", "density_max"}) {
     const auto a = read_series(whole / "run.h5", channel);
     const auto b = read_series(part / "run.h5", channel);
