@@ -17,10 +17,10 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-const ObtainedRun& run_named(const std::vector<ObtainedRun>& runs, const std::string& name) {
+const ObtainedRun* run_named(const std::vector<ObtainedRun>& runs, const std::string& name) {
   for (const auto& r : runs)
-    if (r.planned->name == name) return r;
-  throw CalibrationError(fmt::format("calibration: run '{}' was not obtained", name));
+    if (r.planned->name == name) return &r;
+  return nullptr;
 }
 
 // The samples of a record at or after t0.
@@ -114,7 +114,14 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const std::vector<Obtai
   // fixed float: excitation against the incident elevation
   for (const auto& o : runs) {
     if (o.planned->kind != RunKind::fixed) continue;
-    const ObtainedRun& inc = o.planned->incident.empty() ? o : run_named(runs, o.planned->incident);
+    const ObtainedRun* found =
+        o.planned->incident.empty() ? &o : run_named(runs, o.planned->incident);
+    if (!found) {  // only in a preview: a whole plan's runs are all there
+      problem(fmt::format("fixed '{}': its incident-wave run '{}' is missing", o.planned->name,
+                          o.planned->incident));
+      continue;
+    }
+    const ObtainedRun& inc = *found;
     const std::vector<double> m = o.record.sum(plan.moment_channels);
     const auto& eta = inc.record.channel(plan.elevation_channel);
     const double omega = 2 * pi / o.planned->period;
@@ -149,11 +156,6 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const std::vector<Obtai
       }
     ia /= n;
     b /= n;
-    try {
-      res.split.push_back(split_quadratic_damping(at_t));
-    } catch (const CalibrationError&) {
-      res.split.push_back({std::nan(""), std::nan("")});
-    }
     std::complex<double> x = 0.0;
     int nx = 0;
     for (const auto& e : res.excitation)
@@ -161,13 +163,24 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const std::vector<Obtai
         x += std::polar(e.fit.amplitude, e.fit.phase);
         ++nx;
       }
-    if (nx == 0) throw CalibrationError(fmt::format("calibration: no fixed run at T = {} s", T));
-    x /= static_cast<double>(nx);
     if (b < 0)
       problem(fmt::format("negative radiation damping B = {:.4g} N·m·s/rad at T = {} s", b, T));
     if (ia < 0)
       res.warnings.push_back(
           fmt::format("negative added inertia I_a = {:.4g} kg·m² at T = {} s", ia, T));
+    if (nx == 0) {  // only in a preview of a plan whose wave runs are not all there
+      problem(
+          fmt::format("no fixed-float run at T = {} s: no table row (forced runs: I_a = {:.4g} "
+                      "kg·m², B = {:.4g} N·m·s/rad)",
+                      T, ia, b));
+      continue;
+    }
+    x /= static_cast<double>(nx);
+    try {
+      res.split.push_back(split_quadratic_damping(at_t));
+    } catch (const CalibrationError&) {
+      res.split.push_back({std::nan(""), std::nan("")});
+    }
     t.omega.push_back(omega);
     t.added_inertia.push_back(ia);
     t.radiation_damping.push_back(b);
@@ -199,14 +212,18 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const std::vector<Obtai
   std::vector<std::string> decay_lines;
   for (std::size_t i = 0; i < decays.size(); ++i)
     decay_lines.push_back(fmt::format("{} residual {:.3g}", decays[i].name, res.decay.residual[i]));
-  if (!decays.empty())
+  if (!decays.empty()) {
+    std::vector<std::string> offsets;
+    for (std::size_t i = 0; i < decays.size(); ++i)
+      offsets.push_back(fmt::format("{} Δ = {:.6g} rad (M_0 = K Δ = {:.6g} N·m)", decays[i].name,
+                                    res.decay.equilibrium_offset[i], res.decay.static_moment[i]));
     p["equilibrium_offset"] = fmt::format(
-        "SPH free decay fit: the SPH float oscillates about θ_eq + Δ with Δ = {:.6g} rad "
-        "(θ_eq = {:.6g} rad from the ROM's hydrostatics; as a constant moment M_0 = K Δ = {:.6g} "
-        "N·m, K = {:.6g} N·m/rad). A particle-model artefact (the DBC gap, docs/CALIBRATION.md), "
-        "fitted so as not to bias the damping, and not carried into the ROM",
-        res.decay.equilibrium_offset, res.decay.equilibrium_angle, res.decay.static_moment,
-        res.decay.stiffness);
+        "SPH free decay fit: each SPH decay oscillates about θ_eq + Δ (θ_eq = {:.6g} rad from the "
+        "ROM's hydrostatics, K = {:.6g} N·m/rad): {}. A particle-model artefact (the DBC gap and a "
+        "release-dependent rest angle, docs/CALIBRATION.md), fitted so as not to bias the "
+        "damping, and not carried into the ROM",
+        res.decay.equilibrium_angle, res.decay.stiffness, join(offsets, "; "));
+  }
   const std::string decay_text =
       decays.empty()
           ? "no free decays in the plan"
@@ -267,13 +284,14 @@ std::string calibration_summary(const CalibrationResult& r) {
   else
     s << fmt::format(
         "free decay ({} runs): natural period {:.4f} s, I_a(ω_n) {:.5g} kg·m², "
-        "B(ω_n) {:.5g} N·m·s/rad, B_q {:.5g} N·m·s²/rad², ζ {:.4f}, {} evaluations\n"
-        "  equilibrium offset Δ {:.5g} rad about θ_eq {:.5g} rad (M_0 = K Δ = {:.5g} N·m)\n",
+        "B(ω_n) {:.5g} N·m·s/rad, B_q {:.5g} N·m·s²/rad², ζ {:.4f}, {} evaluations; "
+        "θ_eq {:.5g} rad\n",
         r.decay_runs.size(), d.natural_period, d.parameters.added_inertia,
         d.parameters.linear_damping, d.parameters.quadratic_damping, d.damping_ratio, d.evaluations,
-        d.equilibrium_offset, d.equilibrium_angle, d.static_moment);
+        d.equilibrium_angle);
   for (std::size_t i = 0; i < r.decay_runs.size(); ++i)
-    s << fmt::format("  {:<24} residual {:.3g}\n", r.decay_runs[i], d.residual[i]);
+    s << fmt::format("  {:<24} residual {:.3g}, equilibrium offset Δ {:.5g} rad (M_0 {:.5g} N·m)\n",
+                     r.decay_runs[i], d.residual[i], d.equilibrium_offset[i], d.static_moment[i]);
   s << "forced oscillation:\n";
   for (const auto& f : r.forced)
     s << fmt::format(

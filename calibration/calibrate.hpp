@@ -53,7 +53,9 @@ struct CalibrationResult {
 };
 
 // Runs every fit. Throws CalibrationError only when a fit cannot be made at all (a channel
-// missing, a record too short); poor but usable fits go into `problems`.
+// missing, a record too short); poor but usable fits go into `problems`. `runs` may be a part of
+// the plan's (a preview, finished_runs): what cannot be fitted without the rest (a fixed float
+// without its incident-wave run, a table row without its fixed float) is a problem too.
 CalibrationResult calibrate(const CalibrationPlan& plan, const std::vector<ObtainedRun>& runs,
                             const BodyModel& body, const std::string& code_version);
 

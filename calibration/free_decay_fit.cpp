@@ -159,25 +159,26 @@ std::vector<double> physical(const Problem& p, const double* x) {
   return phys;
 }
 
-// Index of record r's initial angle in the parameter vector (velocity follows it).
-std::size_t offset_index(const Problem& p) {
-  return p.options->fit_quadratic ? 3 : 2;
+// The parameter vector: I_a, B, [B_q], [Δ_r per record], then (θ0, θ'0) per record.
+std::size_t offset_index(const Problem& p, std::size_t r) {
+  return (p.options->fit_quadratic ? 3 : 2) + r;
 }
+// Index of record r's initial angle (its velocity follows it).
 std::size_t state_index(const Problem& p, std::size_t r) {
-  return offset_index(p) + (p.options->fit_equilibrium_offset ? 1 : 0) + 2 * r;
+  return offset_index(p, 0) + (p.options->fit_equilibrium_offset ? p.records.size() : 0) + 2 * r;
 }
-double offset_of(const Problem& p, const std::vector<double>& phys) {
-  return p.options->fit_equilibrium_offset ? phys[offset_index(p)] : 0.0;
+double offset_of(const Problem& p, const std::vector<double>& phys, std::size_t r) {
+  return p.options->fit_equilibrium_offset ? phys[offset_index(p, r)] : 0.0;
 }
 
 // Sum of squared, amplitude-normalised misfits over the records.
 double misfit(const Problem& p, const std::vector<double>& phys,
               std::vector<double>* per_record = nullptr) {
   const PitchDecayParameters q = parameters_of(p, phys);
-  const double delta = offset_of(p, phys);
   double total = 0.0;
   for (std::size_t r = 0; r < p.records.size(); ++r) {
     const auto& rec = p.records[r];
+    const double delta = offset_of(p, phys, r);
     const std::size_t n = p.used[r];
     double th0 = rec.theta.front(), w0 = 0.0;
     if (p.options->fit_initial_state) {
@@ -239,15 +240,14 @@ FreeDecayFit fit_free_decay(std::span<const DecayRecord> records, const PitchDec
   const Equilibrium eq = find_equilibrium(model.hydrostatic_moment, records.front().theta.back());
   fit.equilibrium_angle = eq.angle;
   fit.stiffness = eq.stiffness;
-  double delta0 = 0.0;  // first guess of the equilibrium offset, mean over the records
-  if (options.fit_equilibrium_offset) {
-    for (const auto& r : records) delta0 += estimate_center(r) - eq.angle;
-    delta0 /= static_cast<double>(records.size());
-  }
+  std::vector<double> delta0;  // first guesses of the equilibrium offsets
+  for (const auto& r : records)
+    delta0.push_back(options.fit_equilibrium_offset ? estimate_center(r) - eq.angle : 0.0);
   std::vector<DecayEstimate> est;
   double td = 0.0, zeta = 0.0;
-  for (const auto& r : records) {
-    est.push_back(estimate_decay(r, eq.angle + delta0));
+  for (std::size_t k = 0; k < records.size(); ++k) {
+    const auto& r = records[k];
+    est.push_back(estimate_decay(r, eq.angle + delta0[k]));
     td += est.back().damped_period / static_cast<double>(records.size());
     zeta += est.back().damping_ratio / static_cast<double>(records.size());
   }
@@ -257,7 +257,7 @@ FreeDecayFit fit_free_decay(std::span<const DecayRecord> records, const PitchDec
   double a_max = 0.0;
   for (const auto& e : est) a_max = std::max(a_max, e.amplitude);
 
-  // scaled parameters: I_a, B, [B_q], [Δ], then (θ0, θ'0) per record
+  // scaled parameters: I_a, B, [B_q], [Δ_r per record], then (θ0, θ'0) per record
   Problem p{records, {}, nullptr, &options, {}, {}, {}, 0};
   std::vector<double> lo, hi;
   auto add = [&](double base, double scale, double l, double h) {
@@ -269,7 +269,8 @@ FreeDecayFit fit_free_decay(std::span<const DecayRecord> records, const PitchDec
   add(total0 - model.inertia, total0, -0.7, 3.0);
   add(zeta * b_crit, b_crit, -1.0 - zeta, 2.0);
   if (options.fit_quadratic) add(0.0, b_crit / (omega_n * a_max), -2.0, 10.0);
-  if (options.fit_equilibrium_offset) add(delta0, a_max, -0.5, 0.5);
+  if (options.fit_equilibrium_offset)
+    for (std::size_t r = 0; r < records.size(); ++r) add(delta0[r], a_max, -0.5, 0.5);
   for (std::size_t r = 0; r < records.size(); ++r) {
     add(est[r].initial_angle, est[r].amplitude, -0.2, 0.2);
     add(est[r].initial_velocity, omega_n * est[r].amplitude, -1.5, 1.5);
@@ -306,8 +307,10 @@ FreeDecayFit fit_free_decay(std::span<const DecayRecord> records, const PitchDec
   // report
   const std::vector<double> phys = physical(p, x.data());
   fit.parameters = parameters_of(p, phys);
-  fit.equilibrium_offset = offset_of(p, phys);
-  fit.static_moment = fit.stiffness * fit.equilibrium_offset;
+  for (std::size_t r = 0; r < records.size(); ++r) {
+    fit.equilibrium_offset.push_back(offset_of(p, phys, r));
+    fit.static_moment.push_back(fit.stiffness * fit.equilibrium_offset.back());
+  }
   const double total = model.inertia + fit.parameters.added_inertia;
   fit.natural_period = two_pi * std::sqrt(total / fit.stiffness);
   fit.damping_ratio = fit.parameters.linear_damping / (2.0 * std::sqrt(fit.stiffness * total));

@@ -41,9 +41,11 @@ struct FreeDecayOptions {
 
 struct FreeDecayFit {
   PitchDecayParameters parameters;
-  double equilibrium_angle = 0.0;        // θ_eq of M_hs(θ_eq) = 0 (the model's), rad
-  double equilibrium_offset = 0.0;       // Δ: the records oscillate about θ_eq + Δ, rad
-  double static_moment = 0.0;            // M_0 = K Δ, the constant moment Δ amounts to, N·m
+  double equilibrium_angle = 0.0;  // θ_eq of M_hs(θ_eq) = 0 (the model's), rad
+  // per record: Δ_r, record r oscillates about θ_eq + Δ_r, rad (one per record because the SPH
+  // float's rest angle depends on its release: 0.065 / 0.120 rad after 0.1 / 0.2 rad in 3D at
+  // dp 0.2 m), and M_0 = K Δ_r, the constant moment it amounts to, N·m
+  std::vector<double> equilibrium_offset, static_moment;
   double stiffness = 0.0;                // K = −dM_hs/dθ at equilibrium, N·m/rad
   double natural_period = 0.0;           // 2π sqrt((I + I_a)/K), s
   double damping_ratio = 0.0;            // B / (2 sqrt(K (I + I_a)))

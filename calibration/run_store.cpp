@@ -196,4 +196,21 @@ std::vector<ObtainedRun> obtain_runs(const CalibrationPlan& plan, const RunLaunc
   return out;
 }
 
+std::vector<ObtainedRun> finished_runs(const CalibrationPlan& plan, const std::string& code_version,
+                                       std::ostream& log, std::vector<std::string>& missing) {
+  std::vector<ObtainedRun> out;
+  for (const auto& run : plan.runs) {
+    ObtainedRun o{&run, (fs::path(plan.runs_directory) / run.name).string(), false, {}};
+    try {
+      o.record = obtain_run(fmt::format("'{}' ({})", run.name, run.where),
+                            run_scene_file(plan, run), o.directory, plan.dp, plan.same_commit,
+                            RunLauncher{}, code_version, log, &o.reused);
+      out.push_back(std::move(o));
+    } catch (const CalibrationError& e) {
+      missing.push_back(e.what());
+    }
+  }
+  return out;
+}
+
 }  // namespace wec::calibration

@@ -76,4 +76,10 @@ std::string run_scene_file(const CalibrationPlan& plan, const PlannedRun& run);
 std::vector<ObtainedRun> obtain_runs(const CalibrationPlan& plan, const RunLauncher& launcher,
                                      const std::string& code_version, std::ostream& log);
 
+// The runs of the plan that exist, match and have finished, in plan order, without running
+// anything (a preview of a plan whose SPH is still going); each other run goes to `missing` as
+// one line saying why.
+std::vector<ObtainedRun> finished_runs(const CalibrationPlan& plan, const std::string& code_version,
+                                       std::ostream& log, std::vector<std::string>& missing);
+
 }  // namespace wec::calibration

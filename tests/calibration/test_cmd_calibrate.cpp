@@ -70,3 +70,22 @@ TEST(WecCalibrate, WritesADeviceFileTheRomReads) {
   EXPECT_EQ(run_wec("calibrate " + dir.file("plan.toml") + " --no-run", log), 2);
   EXPECT_NE(read(log).find("plan.toml:"), std::string::npos) << read(log);
 }
+
+// A plan whose SPH is still going: --preview fits the finished runs, names the others, writes
+// nothing and runs nothing.
+TEST(WecCalibrate, PreviewFitsTheFinishedRunsAndWritesNothing) {
+  TempDir dir("cmd_calibrate_preview");
+  const synthetic::Truth truth = device_truth();
+  synthetic::write_synthetic_calibration(dir.str(), truth);
+  std::filesystem::remove_all(dir.file("runs/fixed_T150"));
+  const std::string log = dir.file("out.txt");
+  ASSERT_EQ(run_wec("calibrate " + dir.file("plan.toml") + " --preview", log), 0) << read(log);
+  const std::string text = read(log);
+  EXPECT_NE(text.find("not yet: run 'fixed_T150'"), std::string::npos) << text;
+  EXPECT_NE(text.find("does not exist"), std::string::npos) << text;
+  EXPECT_NE(text.find("natural period"), std::string::npos) << text;  // the decays were fitted
+  EXPECT_NE(text.find("no fixed-float run at T = 1.5 s"), std::string::npos) << text;
+  EXPECT_NE(text.find("nothing written"), std::string::npos) << text;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("out/device.sph.toml")));
+  EXPECT_FALSE(std::filesystem::exists(dir.file("runs/fixed_T150")));  // nothing was run
+}

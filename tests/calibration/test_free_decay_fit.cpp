@@ -80,8 +80,10 @@ TEST(FreeDecayFit, RecoversAKnownEquilibriumOffset) {
   const FreeDecayFit f = fit_free_decay(records, body);
   expect_recovered(f, truth, 0.01);
   EXPECT_NEAR(f.equilibrium_angle, 0.02, 1e-9);  // M_hs's own equilibrium is reported as such
-  EXPECT_NEAR(f.equilibrium_offset, offset, 1e-5);
-  EXPECT_NEAR(f.static_moment, 5000.0 * offset, 0.1);
+  for (std::size_t r = 0; r < records.size(); ++r) {
+    EXPECT_NEAR(f.equilibrium_offset[r], offset, 1e-5);
+    EXPECT_NEAR(f.static_moment[r], 5000.0 * offset, 0.1);
+  }
   for (double r : f.residual) EXPECT_LT(r, 1e-4);
   EXPECT_NEAR(f.initial_angle[1], 0.02 + offset + 0.15, 1e-4);
 
@@ -90,7 +92,7 @@ TEST(FreeDecayFit, RecoversAKnownEquilibriumOffset) {
   for (auto& r : records) synthetic::add_noise(r.theta, 5e-4, seed++);
   const FreeDecayFit g = fit_free_decay(records, body);
   expect_recovered(g, truth, 0.02);
-  EXPECT_NEAR(g.equilibrium_offset, offset, 2e-4);
+  for (double d : g.equilibrium_offset) EXPECT_NEAR(d, offset, 2e-4);
 
   // held at Δ = 0 the 0.05 rad release never crosses θ_eq: the fit refuses it (what the coarse
   // SPH decays did before the offset was fitted)
@@ -102,7 +104,23 @@ TEST(FreeDecayFit, RecoversAKnownEquilibriumOffset) {
 TEST(FreeDecayFit, NoOffsetIsFoundWhereThereIsNone) {
   const std::vector<DecayRecord> records{decay(0.05), decay(0.15)};
   const FreeDecayFit f = fit_free_decay(records, body);
-  EXPECT_NEAR(f.equilibrium_offset, 0.0, 1e-6);
+  for (double d : f.equilibrium_offset) EXPECT_NEAR(d, 0.0, 1e-6);
+}
+
+// The SPH float's rest angle depends on its release (3D, dp 0.2 m: 0.065 / 0.120 rad after 0.1 /
+// 0.2 rad): each record gets its own offset. One offset shared by both, about their mean, left
+// the smaller release without a crossing of its centre, and the fit refused the records.
+TEST(FreeDecayFit, EachRecordHasItsOwnEquilibriumOffset) {
+  const double offsets[] = {0.04, 0.09};
+  std::vector<DecayRecord> records{decay(0.05), decay(0.15)};
+  for (std::size_t r = 0; r < records.size(); ++r)
+    for (double& th : records[r].theta) th += offsets[r];
+  const FreeDecayFit f = fit_free_decay(records, body);
+  expect_recovered(f, truth, 0.01);
+  ASSERT_EQ(f.equilibrium_offset.size(), 2u);
+  EXPECT_NEAR(f.equilibrium_offset[0], offsets[0], 1e-5);
+  EXPECT_NEAR(f.equilibrium_offset[1], offsets[1], 1e-5);
+  for (double r : f.residual) EXPECT_LT(r, 1e-4);
 }
 
 TEST(FreeDecayFit, LinearModelWithKnownReleaseState) {

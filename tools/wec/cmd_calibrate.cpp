@@ -28,6 +28,7 @@ struct CalibrateOptions {
   std::string plan;
   std::vector<std::string> overrides;
   bool no_run = false;
+  bool preview = false;
   bool accept_poor = false;
   int threads = 0;
   int jobs = 0;
@@ -40,6 +41,22 @@ std::string read_text(const std::string& file) {
   return ss.str();
 }
 
+// The fits of the runs that have finished, while the others are still to come; writes nothing.
+int preview(const CalibrateOptions& o, const calibration::CalibrationPlan& plan,
+            const rom::Device& device, const std::string& version) {
+  std::vector<std::string> missing;
+  const auto runs = calibration::finished_runs(plan, version, std::cout, missing);
+  std::cout << fmt::format("preview: {} of {} runs finished\n", runs.size(), plan.runs.size());
+  for (const auto& m : missing) std::cout << "  not yet: " << m << "\n";
+  if (runs.empty()) return 1;
+  const auto result =
+      calibration::calibrate(plan, runs, calibration::body_model_of(device), version);
+  std::cout << calibration::calibration_summary(result);
+  std::cout << fmt::format("preview of {}: nothing written{}\n", o.plan,
+                           missing.empty() ? " (every run is there: run without --preview)" : "");
+  return 0;
+}
+
 int calibrate(const CalibrateOptions& o) {
   // the same text `wec run` stores in run.h5, so same_commit compares like with like
   const std::string version = wec::version_string();
@@ -49,6 +66,7 @@ int calibrate(const CalibrateOptions& o) {
   const rom::Device device = rom::read_device_file(plan.device, plan.device_edits);
   std::cout << fmt::format("wec calibrate {}: {} runs at dp = {} m in {}\n", o.plan,
                            plan.runs.size(), plan.dp, plan.runs_directory);
+  if (o.preview) return preview(o, plan, device, version);
   const auto runs = calibration::obtain_runs(
       plan,
       o.no_run ? calibration::RunLauncher{} : sph_launcher(o.threads ? o.threads : plan.threads),
@@ -95,6 +113,8 @@ void register_calibration_commands(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--set", opts->overrides, "override a plan key: KEY=VALUE (repeatable)");
   cmd->add_flag("--no-run", opts->no_run, "use only existing runs; a missing run is an error");
+  cmd->add_flag("--preview", opts->preview,
+                "fit the runs that have finished and print the fits; run nothing, write nothing");
   cmd->add_flag("--accept-poor", opts->accept_poor,
                 "write the device file even when fits are poor (listed in its provenance)");
   cmd->add_option("--threads", opts->threads, "threads for the SPH runs (default: the plan's)");
