@@ -285,10 +285,10 @@ std::string calibration_summary(const CalibrationResult& r) {
     s << fmt::format(
         "free decay ({} runs): natural period {:.4f} s, I_a(ω_n) {:.5g} kg·m², "
         "B(ω_n) {:.5g} N·m·s/rad, B_q {:.5g} N·m·s²/rad², ζ {:.4f}, {} evaluations; "
-        "θ_eq {:.5g} rad\n",
+        "θ_eq {:.5g} rad, K {:.5g} N·m/rad (the ROM's hydrostatics)\n",
         r.decay_runs.size(), d.natural_period, d.parameters.added_inertia,
         d.parameters.linear_damping, d.parameters.quadratic_damping, d.damping_ratio, d.evaluations,
-        d.equilibrium_angle);
+        d.equilibrium_angle, d.stiffness);
   for (std::size_t i = 0; i < r.decay_runs.size(); ++i)
     s << fmt::format("  {:<24} residual {:.3g}, equilibrium offset Δ {:.5g} rad (M_0 {:.5g} N·m)\n",
                      r.decay_runs[i], d.residual[i], d.equilibrium_offset[i], d.static_moment[i]);
