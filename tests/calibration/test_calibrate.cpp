@@ -150,17 +150,27 @@ TEST(Calibrate, MismatchedOrMissingRunsAreClearErrors) {
             std::string::npos);
 }
 
-TEST(Calibrate, AnUnfinishedRunIsContinuedFromItsCheckpoint) {
-  TempDir dir("calibrate_resume");
+namespace {
+
+// decay_150 of a synthetic plan stopped half-way: `killed` leaves no end-of-run summary (a
+// killed process), else the summary of a run stopped by a signal at 0.6 s of 1 s. Without a
+// checkpoint it is refused; with one it is continued, not reused.
+void expect_continued_not_reused(const TempDir& dir, bool killed) {
   const synthetic::Truth truth;
   synthetic::write_synthetic_calibration(dir.str(), truth);
   const CalibrationPlan plan = read_calibration_plan(dir.file("plan.toml"));
   const std::string run = dir.file("runs/decay_150");
-  std::filesystem::copy_file(run + "/run.h5", dir.file("finished.h5"));
-  // the same run stopped half-way: no summary attribute yet
+  std::filesystem::copy_file(run + "/run.h5", dir.file("finished.h5"),
+                             std::filesystem::copy_options::overwrite_existing);
   synthetic::write_run(
       dir.str(), "decay_150", truth, {"float.theta"}, 1.0, 0.01,
-      [](double) { return std::vector<double>{0.0}; }, false);
+      [](double) { return std::vector<double>{0.0}; }, !killed, killed ? std::nan("") : 0.6);
+  const RunRecord stopped = read_run_record(run);
+  EXPECT_FALSE(stopped.finished());
+  if (!killed) {  // the summary is there, and says where the run got to
+    EXPECT_DOUBLE_EQ(stopped.end_time, 0.6);
+    EXPECT_FALSE(std::isnan(stopped.wall_seconds));
+  }
   std::ostringstream log;
   EXPECT_NE(message_of([&] { obtain_runs(plan, {}, truth.version, log); }).find("no checkpoint"),
             std::string::npos);
@@ -180,12 +190,23 @@ TEST(Calibrate, AnUnfinishedRunIsContinuedFromItsCheckpoint) {
   const auto runs = obtain_runs(plan, resume, truth.version, log);
   EXPECT_EQ(resumed, 1);
   EXPECT_FALSE(runs[1].reused);
+  EXPECT_TRUE(read_run_record(run).finished());
   EXPECT_NE(log.str().find("resuming"), std::string::npos) << log.str();
+}
+
+}  // namespace
+
+TEST(Calibrate, AnUnfinishedRunIsContinuedFromItsCheckpoint) {
+  TempDir dir("calibrate_resume");
+  expect_continued_not_reused(dir, true);
   // a continuation that still does not finish is an error, not a fit of half a record
+  const synthetic::Truth truth;
+  const CalibrationPlan plan = read_calibration_plan(dir.file("plan.toml"));
   synthetic::write_run(
       dir.str(), "decay_150", truth, {"float.theta"}, 1.0, 0.01,
       [](double) { return std::vector<double>{0.0}; }, false);
-  synthetic::write_file(run + "/checkpoint.h5", "stands for a checkpoint");
+  synthetic::write_file(dir.file("runs/decay_150/checkpoint.h5"), "stands for a checkpoint");
+  std::ostringstream log;
   const std::string unfinished = message_of([&] {
     obtain_runs(
         plan, [](const std::string&, const std::string&, bool) {}, truth.version, log);
@@ -197,32 +218,7 @@ TEST(Calibrate, AnUnfinishedRunIsContinuedFromItsCheckpoint) {
 // must be continued, not fitted as if complete (the 3D plan reused two such runs, 8.9 s of 11.2).
 TEST(Calibrate, ARunStoppedByASignalIsContinuedNotReused) {
   TempDir dir("calibrate_stopped");
-  const synthetic::Truth truth;
-  synthetic::write_synthetic_calibration(dir.str(), truth);
-  const CalibrationPlan plan = read_calibration_plan(dir.file("plan.toml"));
-  const std::string run = dir.file("runs/decay_150");
-  std::filesystem::copy_file(run + "/run.h5", dir.file("finished.h5"));
-  synthetic::write_run(
-      dir.str(), "decay_150", truth, {"float.theta"}, 1.0, 0.01,
-      [](double) { return std::vector<double>{0.0}; }, true, 0.6);
-  const RunRecord stopped = read_run_record(run);
-  EXPECT_FALSE(stopped.finished());
-  EXPECT_DOUBLE_EQ(stopped.end_time, 0.6);
-  EXPECT_FALSE(std::isnan(stopped.wall_seconds));
-  std::ostringstream log;
-  EXPECT_NE(message_of([&] { obtain_runs(plan, {}, truth.version, log); }).find("no checkpoint"),
-            std::string::npos);
-  synthetic::write_file(run + "/checkpoint.h5", "stands for a checkpoint");
-  int resumed = 0;
-  const RunLauncher resume = [&](const std::string&, const std::string& out, bool again) {
-    EXPECT_TRUE(again);
-    ++resumed;
-    std::filesystem::copy_file(dir.file("finished.h5"), out + "/run.h5",
-                               std::filesystem::copy_options::overwrite_existing);
-  };
-  obtain_runs(plan, resume, truth.version, log);
-  EXPECT_EQ(resumed, 1);
-  EXPECT_TRUE(read_run_record(run).finished());
+  expect_continued_not_reused(dir, false);
 }
 
 // Files written before `target_end_time` existed: the scene's [time] end stands for it, unless
