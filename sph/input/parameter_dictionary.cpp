@@ -82,7 +82,9 @@ void Dictionary::set(const std::string& assignment) {
     toml::node* next = table->get(part);
     start = dot + 1;
     if (next && next->is_array_of_tables()) {
-      // [[bodies]] name = "float" ...: the next key part picks the element by its `name`
+      // [[bodies]] name = "float" ...: the next key part picks the element by its `name`, or,
+      // when no element has that name and it is a number, by its index from 0 (unnamed
+      // elements such as [[fluid.blocks]]; the calibration plan's `set` reads keys the same way)
       const auto dot2 = key.find('.', start);
       if (dot2 == std::string::npos)
         throw InputError(fmt::format("{}: '{}' is an array of tables: name an element and a key",
@@ -94,9 +96,17 @@ void Dictionary::set(const std::string& assignment) {
         const auto* n = t ? t->get("name") : nullptr;
         if (n && n->is_string() && n->as_string()->get() == element) found = t;
       }
+      const bool is_index =
+          !element.empty() && element.find_first_not_of("0123456789") == std::string::npos;
+      if (!found && is_index && std::stoul(element) < next->as_array()->size())
+        found = (*next->as_array())[std::stoul(element)].as_table();
       if (!found)
-        throw InputError(fmt::format("{}: no element of [[{}]] has name = \"{}\" in {}", origin,
-                                     walked, element, name_));
+        throw InputError(fmt::format(
+            "{}: no element of [[{}]] has name = \"{}\"{} in {}", origin, walked, element,
+            is_index
+                ? fmt::format(", and {} is past its {} elements", element, next->as_array()->size())
+                : "",
+            name_));
       walked += "." + element;
       table = found;
       start = dot2 + 1;

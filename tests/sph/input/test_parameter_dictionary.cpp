@@ -71,6 +71,24 @@ TEST(ParameterDictionary, SetAddressesArrayOfTablesElementsByName) {
   EXPECT_THROW(d->set("bodies.float=1"), InputError);
 }
 
+// Unnamed elements ([[fluid.blocks]]) by their index, as a calibration plan's `set` allows.
+TEST(ParameterDictionary, SetAddressesUnnamedElementsByIndex) {
+  auto d = Dictionary::from_string(
+      "[[fluid.blocks]]\nlower = [0.0, 0.0]\n[[fluid.blocks]]\nlower = [1.0, 1.0]\n", "t.toml");
+  d->set("fluid.blocks.1.lower=[2.0, 3.0]");
+  const auto blocks = d->root().section("fluid").sections("blocks");
+  ASSERT_EQ(blocks.size(), 2u);
+  EXPECT_EQ(blocks[1].numbers("lower"), (std::vector<double>{2.0, 3.0}));
+  EXPECT_EQ(blocks[0].numbers("lower"), (std::vector<double>{0.0, 0.0}));
+  EXPECT_NE(error_of([&] { d->set("fluid.blocks.2.lower=[0.0, 0.0]"); }).find("past its 2"),
+            std::string::npos);
+  // a name wins over an index: an element named "0" is the one addressed
+  auto named =
+      Dictionary::from_string("[[bodies]]\nname = \"a\"\n[[bodies]]\nname = \"0\"\n", "t.toml");
+  named->set("bodies.0.mass=7");
+  EXPECT_EQ(named->root().sections("bodies")[1].number("mass"), 7.0);
+}
+
 TEST(ParameterDictionary, ChoiceAndArrayOfTables) {
   auto d = Dictionary::from_string("[[g]]\nx = 1\n[[g]]\nx = 2\n[e]\nm = \"b\"\n", "t.toml");
   auto r = d->root();
