@@ -133,6 +133,19 @@ std::string run_scene_file(const CalibrationPlan& plan, const PlannedRun& run) {
   return file;
 }
 
+namespace {
+
+// Label, scene file and folder of each planned run; writes the derived scene files.
+std::vector<RunRequest> plan_requests(const CalibrationPlan& plan) {
+  std::vector<RunRequest> requests;
+  for (const auto& run : plan.runs)
+    requests.push_back({fmt::format("'{}' ({})", run.name, run.where), run_scene_file(plan, run),
+                        (fs::path(plan.runs_directory) / run.name).string()});
+  return requests;
+}
+
+}  // namespace
+
 std::vector<RunOutcome> obtain_runs_side_by_side(const std::vector<RunRequest>& requests, int jobs,
                                                  double dp, bool same_commit,
                                                  const RunLauncher& launcher,
@@ -182,11 +195,7 @@ std::vector<RunOutcome> obtain_runs_side_by_side(const std::vector<RunRequest>& 
 
 std::vector<ObtainedRun> obtain_runs(const CalibrationPlan& plan, const RunLauncher& launcher,
                                      const std::string& code_version, std::ostream& log) {
-  // derived scene files are written here, before any job starts
-  std::vector<RunRequest> requests;
-  for (const auto& run : plan.runs)
-    requests.push_back({fmt::format("'{}' ({})", run.name, run.where), run_scene_file(plan, run),
-                        (fs::path(plan.runs_directory) / run.name).string()});
+  const std::vector<RunRequest> requests = plan_requests(plan);  // before any job starts
   auto outcomes = obtain_runs_side_by_side(requests, plan.jobs, plan.dp, plan.same_commit, launcher,
                                            code_version, log);
   std::vector<ObtainedRun> out(plan.runs.size());
@@ -198,12 +207,13 @@ std::vector<ObtainedRun> obtain_runs(const CalibrationPlan& plan, const RunLaunc
 
 std::vector<ObtainedRun> finished_runs(const CalibrationPlan& plan, const std::string& code_version,
                                        std::ostream& log, std::vector<std::string>& missing) {
+  const std::vector<RunRequest> requests = plan_requests(plan);
   std::vector<ObtainedRun> out;
-  for (const auto& run : plan.runs) {
-    ObtainedRun o{&run, (fs::path(plan.runs_directory) / run.name).string(), false, {}};
+  for (std::size_t i = 0; i < requests.size(); ++i) {
+    const RunRequest& r = requests[i];
+    ObtainedRun o{&plan.runs[i], r.directory, false, {}};
     try {
-      o.record = obtain_run(fmt::format("'{}' ({})", run.name, run.where),
-                            run_scene_file(plan, run), o.directory, plan.dp, plan.same_commit,
+      o.record = obtain_run(r.label, r.scene_file, r.directory, plan.dp, plan.same_commit,
                             RunLauncher{}, code_version, log, &o.reused);
       out.push_back(std::move(o));
     } catch (const CalibrationError& e) {

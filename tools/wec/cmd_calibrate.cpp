@@ -113,8 +113,9 @@ void register_calibration_commands(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--set", opts->overrides, "override a plan key: KEY=VALUE (repeatable)");
   cmd->add_flag("--no-run", opts->no_run, "use only existing runs; a missing run is an error");
-  cmd->add_flag("--preview", opts->preview,
-                "fit the runs that have finished and print the fits; run nothing, write nothing");
+  cmd->add_flag(
+      "--preview", opts->preview,
+      "fit the runs that have finished and print the fits; runs no SPH, writes no device file");
   cmd->add_flag("--accept-poor", opts->accept_poor,
                 "write the device file even when fits are poor (listed in its provenance)");
   cmd->add_option("--threads", opts->threads, "threads for the SPH runs (default: the plan's)");
