@@ -49,35 +49,6 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const std::vector<Obtai
   CalibrationResult res;
   auto problem = [&](std::string s) { res.problems.push_back(std::move(s)); };
 
-  // free decays: B_q for the file (unless the plan takes it from the forced runs), I_a and B at
-  // ω_n and the natural period as checks
-  const bool bq_from_forced = plan.quadratic_damping == QuadraticDampingSource::forced;
-  res.quadratic_damping_from_forced = bq_from_forced;
-  std::vector<DecayRecord> decays;
-  for (const auto& o : runs)
-    if (o.planned->kind == RunKind::free_decay) {
-      decays.push_back(decay_record(o, plan));
-      res.decay_runs.push_back(o.planned->name);
-    }
-  if (!decays.empty()) {
-    FreeDecayOptions decay_options;
-    decay_options.simulator = body.decay_simulator;
-    res.decay = fit_free_decay(decays, PitchDecayModel{body.inertia, body.hydrostatic_moment},
-                               decay_options);
-    for (std::size_t i = 0; i < decays.size(); ++i)
-      if (res.decay.residual[i] > plan.max_decay_residual)
-        problem(
-            fmt::format("free decay '{}': residual {:.3g} above calibration.max_decay_residual "
-                        "{:.3g} (the model does not follow the SPH trajectory)",
-                        decays[i].name, res.decay.residual[i], plan.max_decay_residual));
-    if (res.decay.parameters.linear_damping < 0)
-      problem(fmt::format("free decay: negative linear damping B = {:.4g} N·m·s/rad",
-                          res.decay.parameters.linear_damping));
-    if (!bq_from_forced && res.decay.parameters.quadratic_damping < 0)
-      problem(fmt::format("free decay: negative quadratic damping B_q = {:.4g} N·m·s²/rad²",
-                          res.decay.parameters.quadratic_damping));
-  }
-
   // forced oscillations, one fit per run
   const ForcedOscillationModel forced_model{MeasuredMoment::fluid, body.inertia,
                                             body.hydrostatic_moment};
@@ -96,9 +67,78 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const std::vector<Obtai
     if (f.fit.moment_residual > plan.max_moment_residual)
       problem(fmt::format("forced '{}': moment residual {:.3g} above {:.3g}", f.run,
                           f.fit.moment_residual, plan.max_moment_residual));
+    if (f.fit.drift > 0.1)  // e.g. waves back from the tank walls
+      res.warnings.push_back(fmt::format(
+          "forced '{}': not stationary, the last projected period's impedance differs from the "
+          "first's by {:.0f}% (I_a {:+.4g} kg·m², B {:+.4g} N·m·s/rad)",
+          f.run, 100 * f.fit.drift, f.fit.added_inertia_change, f.fit.damping_change));
     res.forced.push_back(f);
   }
-  double bq = std::max(0.0, res.decay.parameters.quadratic_damping);
+  // the added stiffness, when the plan asks: one ΔK over every forced run
+  res.added_stiffness_from_forced = plan.added_stiffness == AddedStiffnessSource::forced;
+  if (res.added_stiffness_from_forced) {
+    std::vector<ForcedOscillationResult> fits;
+    for (const auto& f : res.forced) fits.push_back(f.fit);
+    res.stiffness = split_added_stiffness(fits);
+    if (res.stiffness.residual > plan.max_stiffness_residual)
+      problem(fmt::format(
+          "added stiffness: the forced runs' in-phase impedance is not A − ΔK/ω² (residual {:.3g} "
+          "above calibration.max_stiffness_residual {:.3g}), so ΔK = {:.4g} N·m/rad is not "
+          "separable from I_a(ω)",
+          res.stiffness.residual, plan.max_stiffness_residual, res.stiffness.added_stiffness));
+  }
+  const double dk = res.stiffness.added_stiffness;
+  // the geometry's equilibrium, about which ΔK acts (as in the ROM)
+  const Equilibrium geometric = res.added_stiffness_from_forced
+                                    ? find_equilibrium(body.hydrostatic_moment, 0.0)
+                                    : Equilibrium{};
+  for (auto& f : res.forced) {
+    f.added_inertia = f.fit.added_inertia + dk / (f.fit.omega * f.fit.omega);
+    if (!(body.inertia + f.added_inertia > 0.0))
+      problem(fmt::format(
+          "forced '{}': total inertia I + I_a = {:.4g} kg·m² is not positive (the ROM cannot "
+          "integrate it; an added stiffness, calibration.added_stiffness = \"forced\", may "
+          "be what the in-phase moment is)",
+          f.run, body.inertia + f.added_inertia));
+  }
+
+  // free decays: B_q for the file (unless the plan takes it from the forced runs), I_a and B at
+  // ω_n and the natural period as checks
+  const bool bq_from_forced = plan.quadratic_damping == QuadraticDampingSource::forced;
+  const bool bq_none = plan.quadratic_damping == QuadraticDampingSource::none;
+  res.quadratic_damping_source = plan.quadratic_damping;
+  std::vector<DecayRecord> decays;
+  for (const auto& o : runs)
+    if (o.planned->kind == RunKind::free_decay) {
+      decays.push_back(decay_record(o, plan));
+      res.decay_runs.push_back(o.planned->name);
+    }
+  if (!decays.empty()) {
+    FreeDecayOptions decay_options;
+    if (body.decay_simulator_for) decay_options.simulator = body.decay_simulator_for(dk);
+    std::function<double(double)> restoring = body.hydrostatic_moment;
+    if (dk != 0.0) {
+      restoring = [hs = body.hydrostatic_moment, dk, eq = geometric.angle](double th) {
+        return hs(th) - dk * (th - eq);
+      };
+    }
+    res.decay = fit_free_decay(decays, PitchDecayModel{body.inertia, restoring}, decay_options);
+    for (std::size_t i = 0; i < decays.size(); ++i)
+      if (res.decay.residual[i] > plan.max_decay_residual)
+        problem(
+            fmt::format("free decay '{}': residual {:.3g} above calibration.max_decay_residual "
+                        "{:.3g} (the model does not follow the SPH trajectory)",
+                        decays[i].name, res.decay.residual[i], plan.max_decay_residual));
+    if (res.decay.parameters.linear_damping < 0)
+      problem(fmt::format("free decay: negative linear damping B = {:.4g} N·m·s/rad",
+                          res.decay.parameters.linear_damping));
+    if (plan.quadratic_damping == QuadraticDampingSource::free_decay &&
+        res.decay.parameters.quadratic_damping < 0)
+      problem(fmt::format("free decay: negative quadratic damping B_q = {:.4g} N·m·s²/rad²",
+                          res.decay.parameters.quadratic_damping));
+  }
+
+  double bq = bq_none ? 0.0 : std::max(0.0, res.decay.parameters.quadratic_damping);
   if (bq_from_forced) {
     std::vector<ForcedOscillationResult> fits;
     for (const auto& f : res.forced) fits.push_back(f.fit);
@@ -149,7 +189,7 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const std::vector<Obtai
     std::vector<ForcedOscillationResult> at_t;
     for (const auto& f : res.forced)
       if (f.period == T) {
-        ia += f.fit.added_inertia;
+        ia += f.added_inertia;
         b += f.fit.damping - 8.0 / (3.0 * pi) * bq * f.fit.omega * f.fit.amplitude;
         ++n;
         at_t.push_back(f.fit);
@@ -197,6 +237,7 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const std::vector<Obtai
                     "I_inf can be taken from it",
                     t.added_inertia_inf));
   t.quadratic_damping = bq;
+  t.added_stiffness = dk;
 
   // provenance: every run, its resolution and code version, and every fit's residual
   std::vector<std::string> run_lines;
@@ -236,7 +277,12 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const std::vector<Obtai
                 res.decay.parameters.added_inertia, res.decay.parameters.linear_damping,
                 res.decay.natural_period, res.decay.damping_ratio, join(decay_lines, ", "));
   p["quadratic_damping"] =
-      bq_from_forced
+      bq_none ? fmt::format(
+                    "none (calibration.quadratic_damping = \"none\"): B_q = 0, so "
+                    "radiation_damping is each period's equivalent linear damping B_eq, mean "
+                    "over the amplitudes; free decays (checks, not used): {}",
+                    decay_text)
+      : bq_from_forced
           ? fmt::format(
                 "SPH forced oscillation at two or more amplitudes per period (calibration."
                 "quadratic_damping = \"forced\"): least squares of B_eq(ω, θa) = B(ω) + (8/3π) "
@@ -247,15 +293,26 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const std::vector<Obtai
   std::vector<std::string> forced_lines;
   for (const auto& f : res.forced)
     forced_lines.push_back(fmt::format(
-        "{} (T {} s, θa {:.4f} rad, I_a {:.5g}, B_eq {:.5g}, moment residual {:.3g}, motion "
-        "residual {:.3g})",
-        f.run, f.period, f.fit.amplitude, f.fit.added_inertia, f.fit.damping, f.fit.moment_residual,
-        f.fit.motion_residual));
+        "{} (T {} s, θa {:.4f} rad, −Re(R1/Θ)/ω² {:.5g}, I_a {:.5g}, B_eq {:.5g}, moment residual "
+        "{:.3g}, motion residual {:.3g}, last period less first: I_a {:+.4g}, B {:+.4g})",
+        f.run, f.period, f.fit.amplitude, f.fit.added_inertia, f.added_inertia, f.fit.damping,
+        f.fit.moment_residual, f.fit.motion_residual, f.fit.added_inertia_change,
+        f.fit.damping_change));
   p["added_inertia"] = fmt::format(
       "SPH forced oscillation, Fourier projection of the fluid + gravity moment less the ROM's "
-      "hydrostatics: I_a(ω) = −Re(R1/Θ)/ω², mean over the amplitudes; added_inertia_inf is the "
+      "hydrostatics: I_a(ω) = −Re(R1/Θ)/ω²{}, mean over the amplitudes; added_inertia_inf is the "
       "value at the highest tabulated ω (an approximation: no higher frequency was run); runs: {}",
+      res.added_stiffness_from_forced ? " + ΔK/ω² with the ΔK of added_stiffness" : "",
       join(forced_lines, "; "));
+  if (res.added_stiffness_from_forced)
+    p["added_stiffness"] = fmt::format(
+        "SPH forced oscillation (calibration.added_stiffness = \"forced\"): least squares of "
+        "−Re(R1/Θ)/ω² = A − ΔK/ω² over every forced run, ΔK = {:.6g} N·m/rad, A = {:.6g} kg·m², "
+        "residual {:.3g} (RMS misfit / A); the hydrostatic stiffness of the geometry is {:.6g} "
+        "N·m/rad. The particle float's in-phase moment grows like a spring beyond the "
+        "geometry's (docs/CALIBRATION.md); ROM restoring moment M_hs(θ) − ΔK (θ − θ_eq)",
+        res.stiffness.added_stiffness, res.stiffness.added_inertia, res.stiffness.residual,
+        geometric.stiffness);
   p["radiation_damping"] = fmt::format(
       "SPH forced oscillation as for added_inertia: B(ω) = Im(R1/Θ)/ω less the Lorentz-equivalent "
       "quadratic damping (8/3π) B_q ω θa with the B_q of quadratic_damping, mean over the "
@@ -296,9 +353,16 @@ std::string calibration_summary(const CalibrationResult& r) {
   for (const auto& f : r.forced)
     s << fmt::format(
         "  {:<24} T {:6.3f} s  θa {:.4f} rad  I_a {:10.5g}  B_eq {:10.5g}  "
-        "residuals moment {:.3g} motion {:.3g}\n",
-        f.run, f.period, f.fit.amplitude, f.fit.added_inertia, f.fit.damping, f.fit.moment_residual,
-        f.fit.motion_residual);
+        "residuals moment {:.3g} motion {:.3g}  drift {:.2f}{}\n",
+        f.run, f.period, f.fit.amplitude, f.added_inertia, f.fit.damping, f.fit.moment_residual,
+        f.fit.motion_residual, f.fit.drift,
+        r.added_stiffness_from_forced ? fmt::format("  (−Re Z/ω² {:.5g})", f.fit.added_inertia)
+                                      : "");
+  if (r.added_stiffness_from_forced)
+    s << fmt::format(
+        "added stiffness ΔK {:.5g} N·m/rad (band-constant A {:.5g} kg·m², residual {:.3g}): "
+        "I_a = −Re Z/ω² + ΔK/ω²\n",
+        r.stiffness.added_stiffness, r.stiffness.added_inertia, r.stiffness.residual);
   s << "fixed float:\n";
   for (const auto& e : r.excitation)
     s << fmt::format(
@@ -308,8 +372,11 @@ std::string calibration_summary(const CalibrationResult& r) {
         e.fit.elevation_residual);
   s << fmt::format("quadratic damping B_q for the file: {:.5g} N·m·s²/rad² ({})\n",
                    r.table.quadratic_damping,
-                   r.quadratic_damping_from_forced ? "pooled over the forced runs' amplitudes"
-                                                   : "from the free decays");
+                   r.quadratic_damping_source == QuadraticDampingSource::forced
+                       ? "pooled over the forced runs' amplitudes"
+                   : r.quadratic_damping_source == QuadraticDampingSource::none
+                       ? "none: B is the amplitude-mean equivalent linear damping"
+                       : "from the free decays");
   s << "table:\n  omega      I_a         B          |X|        phase    (B, B_q from amplitudes)\n";
   const auto& t = r.table;
   for (std::size_t i = 0; i < t.omega.size(); ++i)

@@ -3,7 +3,9 @@
 // with every fit's residual, a list of problems (poor fits, negative damping) and the provenance.
 //   free decays      -> B_q (and I_a, B at the natural frequency, the natural period: checks)
 //                       or, with quadratic_damping = "forced", B_q pooled over the forced runs
-//   forced at (T, θa) -> I_a(ω) (mean over amplitudes), B(ω) = B_eq − (8/3π) B_q ω θa (mean)
+//   forced at (T, θa) -> I_a(ω) (mean over amplitudes), B(ω) = B_eq − (8/3π) B_q ω θa (mean),
+//                       and with added_stiffness = "forced" ΔK over all of them (first, since
+//                       the decay fit then uses M_hs − ΔK (θ − θ_eq))
 //   fixed float at T -> X(ω), against the incident elevation (own gauge or an empty-tank run)
 #include <functional>
 #include <map>
@@ -24,13 +26,16 @@ struct BodyModel {
   double inertia = 0.0;                              // body inertia about the hinge, kg·m²
   std::function<double(double)> hydrostatic_moment;  // M_hs(θ): gravity + buoyancy, N·m
   std::function<double(double)> wavenumber;          // k(ω) at the water depth, rad/m
-  DecaySimulator decay_simulator;  // the ROM's model for the free-decay fit; empty: RK4
+  // the ROM's model for the free-decay fit, given the added stiffness ΔK (N·m/rad) the
+  // calibration found; empty: RK4 of pitch_decay_model.hpp
+  std::function<DecaySimulator(double added_stiffness)> decay_simulator_for;
 };
 
 struct NamedForcedFit {
   std::string run;
   double period = 0.0;
-  ForcedOscillationResult fit;
+  ForcedOscillationResult fit;  // fit.added_inertia: all the in-phase impedance, −Re(R1/Θ)/ω²
+  double added_inertia = 0.0;   // I_a for the table: fit.added_inertia + ΔK/ω²
 };
 struct NamedExcitationFit {
   std::string run, incident;  // incident: the run whose elevation was used
@@ -41,8 +46,10 @@ struct NamedExcitationFit {
 struct CalibrationResult {
   FreeDecayFit decay;  // default (zeros) when the plan has no free decays
   std::vector<std::string> decay_runs;
-  bool quadratic_damping_from_forced = false;  // the plan's calibration.quadratic_damping
-  double forced_quadratic_damping = 0.0;       // pooled B_q of the forced runs, when it asks
+  QuadraticDampingSource quadratic_damping_source = QuadraticDampingSource::free_decay;
+  double forced_quadratic_damping = 0.0;     // pooled B_q of the forced runs, when it asks
+  bool added_stiffness_from_forced = false;  // the plan's calibration.added_stiffness
+  StiffnessSplit stiffness;                  // ΔK (0 unless it asks) and its fit
   std::vector<NamedForcedFit> forced;
   std::vector<NamedExcitationFit> excitation;
   std::vector<DampingSplit> split;  // per table row, from the amplitudes (a consistency check)

@@ -122,15 +122,28 @@ CalibrationPlan read_calibration_plan(const std::string& file,
     plan.quadratic_damping = QuadraticDampingSource::free_decay;
   else if (bq_source == "forced")
     plan.quadratic_damping = QuadraticDampingSource::forced;
+  else if (bq_source == "none")
+    plan.quadratic_damping = QuadraticDampingSource::none;
   else
     cal.fail("quadratic_damping",
-             fmt::format("'{}' is not a source of B_q: \"free_decay\" or \"forced\"", bq_source));
+             fmt::format("'{}' is not a source of B_q: \"free_decay\", \"forced\" or \"none\"",
+                         bq_source));
+  const std::string dk_source = cal.string("added_stiffness", "none");
+  if (dk_source == "none")
+    plan.added_stiffness = AddedStiffnessSource::none;
+  else if (dk_source == "forced")
+    plan.added_stiffness = AddedStiffnessSource::forced;
+  else
+    cal.fail("added_stiffness",
+             fmt::format("'{}' is not a source of ΔK: \"none\" or \"forced\"", dk_source));
   plan.max_decay_residual =
       cal.number("max_decay_residual", plan.max_decay_residual, Range::open_closed(0, 1));
   plan.max_moment_residual =
       cal.number("max_moment_residual", plan.max_moment_residual, Range::open_closed(0, 1));
   plan.max_motion_residual =
       cal.number("max_motion_residual", plan.max_motion_residual, Range::open_closed(0, 1));
+  plan.max_stiffness_residual =
+      cal.number("max_stiffness_residual", plan.max_stiffness_residual, Range::open_closed(0, 1));
 
   // [sph]: the resolution every run must have, threads, reuse policy
   const Section sph = root.section("sph");
@@ -218,10 +231,10 @@ CalibrationPlan read_calibration_plan(const std::string& file,
           file, T, n));
   }
   const std::size_t n_decay = plan.of_kind(RunKind::free_decay).size();
-  // B_q from the forced runs: free decays become optional checks (natural period)
-  const std::size_t need_decay = plan.quadratic_damping == QuadraticDampingSource::forced ? 0
-                                 : plan.allow_incomplete                                  ? 1
-                                                                                          : 2;
+  // B_q not from the decays: free decays become optional checks (natural period)
+  const std::size_t need_decay = plan.quadratic_damping != QuadraticDampingSource::free_decay ? 0
+                                 : plan.allow_incomplete                                      ? 1
+                                                                                              : 2;
   const std::size_t need_periods = plan.allow_incomplete ? 1 : 5;
   if (n_decay < need_decay || forced_periods.size() < need_periods)
     throw InputError(fmt::format(

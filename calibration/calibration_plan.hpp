@@ -18,7 +18,18 @@ const char* to_string(RunKind kind);
 // whole-trajectory fit), or the forced oscillations' two or more amplitudes (one B_q pooled over
 // every period, a B per period). The second is for floats whose free decay is too heavily damped
 // to identify B_q (one swing, then a creep: the 2D section at coarse dp, docs/CALIBRATION.md).
-enum class QuadraticDampingSource { free_decay, forced };
+// `none`: B_q = 0, and B(ω) is each period's equivalent linear damping, mean over the amplitudes:
+// for a float whose damping grows with amplitude faster than B + B_q θ'|θ'| can follow (the 3D
+// float at dp = 0.2 m: B_eq ×2.85 for θa ×2 at T = 1.0 s, so a pooled B_q makes B(ω) < 0).
+enum class QuadraticDampingSource { free_decay, forced, none };
+
+// Whether the forced runs' impedance is split into an added stiffness ΔK and I_a(ω): `none`
+// takes every in-phase moment as inertia, I_a = −Re(R1/Θ)/ω²; `forced` fits
+// −Re(R1/Θ)/ω² = A − ΔK/ω² over all forced runs (one ΔK and, for the split only, one constant
+// A) and tabulates I_a = −Re(R1/Θ)/ω² + ΔK/ω². For a particle float that is stiffer than its
+// geometry (3D DBC at dp = 0.2 m: the fluid keeps about dp/2 off the hull, docs/CALIBRATION.md),
+// where `none` gives a negative total inertia at long periods.
+enum class AddedStiffnessSource { none, forced };
 
 struct PlannedRun {
   RunKind kind = RunKind::free_decay;
@@ -48,9 +59,11 @@ struct CalibrationPlan {
   std::vector<std::string> scene_edits;  // [sph] set: scene edits applied to every run first
   bool allow_incomplete = false;  // accept fewer runs than the minimum (tests, drafts)
   QuadraticDampingSource quadratic_damping = QuadraticDampingSource::free_decay;
-  double max_decay_residual = 0.05;   // RMS misfit / amplitude of a free-decay fit
-  double max_moment_residual = 0.3;   // share of a forced/fixed moment not in its first harmonic
-  double max_motion_residual = 0.05;  // share of a forced motion not at its frequency
+  AddedStiffnessSource added_stiffness = AddedStiffnessSource::none;
+  double max_decay_residual = 0.05;     // RMS misfit / amplitude of a free-decay fit
+  double max_moment_residual = 0.3;     // share of a forced/fixed moment not in its first harmonic
+  double max_motion_residual = 0.05;    // share of a forced motion not at its frequency
+  double max_stiffness_residual = 0.1;  // of the ΔK split (StiffnessSplit::residual)
   // run.h5 series names
   std::string theta_channel = "float.theta";
   // summed: the fluid + gravity moment about the hinge ("a + b" in the plan)

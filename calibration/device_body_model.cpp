@@ -19,7 +19,11 @@ BodyModel body_model_of(const rom::Device& device) {
   b.wavenumber = [depth = device.water.depth, g = device.water.gravity](double omega) {
     return wec::waves::wavenumber(omega, depth, g);
   };
-  b.decay_simulator = rom_decay_simulator(device);
+  b.decay_simulator_for = [device](double added_stiffness) {
+    rom::Device d = device;
+    d.hydro.added_stiffness = added_stiffness;  // the calibration's, not the starting file's
+    return rom_decay_simulator(d);
+  };
   return b;
 }
 

@@ -50,6 +50,7 @@ std::string device_file_text(const std::string& base_device_text, const Hydrodyn
   hydro.insert("excitation_amplitude", array_of(t.excitation_amplitude));
   hydro.insert("excitation_phase", array_of(t.excitation_phase));
   hydro.insert("quadratic_damping", t.quadratic_damping);
+  if (t.added_stiffness != 0.0) hydro.insert("added_stiffness", t.added_stiffness);
   root.insert_or_assign("hydrodynamics", std::move(hydro));
 
   // provenance: the starting file's entries, then the calibration's (which win)

@@ -18,6 +18,7 @@ struct HydrodynamicTable {
   std::vector<double> excitation_amplitude;  // N·m per m of wave amplitude
   std::vector<double> excitation_phase;      // rad
   double quadratic_damping = 0.0;            // N·m·s²/rad²
+  double added_stiffness = 0.0;              // ΔK, N·m/rad (written only when not 0)
 };
 
 // The text of the new device file. `header` lines become leading comments. Throws

@@ -1,5 +1,6 @@
 #include "calibration/forced_oscillation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <numbers>
@@ -52,14 +53,26 @@ ForcedOscillationResult fit_forced_oscillation(const ForcedOscillationRecord& re
     r[i] = model.measured == MeasuredMoment::holding ? record.moment[i] + m_static
                                                      : -(record.moment[i] - m_static);
   }
-  const Harmonic r1 = project_harmonic(t, r, record.omega, 1, out.window);
   // body inertia is linear in θ, so its first harmonic is exactly −ω² I Θ: remove it there
-  std::complex<double> R1 = r1.phasor();
-  if (model.measured == MeasuredMoment::holding)
-    R1 += record.omega * record.omega * model.inertia * Theta;
-  const std::complex<double> z = R1 / Theta;  // −ω² I_a + i ω B
-  out.added_inertia = -z.real() / (record.omega * record.omega);
+  auto impedance = [&](const TimeWindow& w) {  // −ω² I_a + i ω B over the window
+    const std::complex<double> theta_w =
+        project_harmonic(t, record.theta, record.omega, 1, w).phasor();
+    std::complex<double> R1 = project_harmonic(t, r, record.omega, 1, w).phasor();
+    if (model.measured == MeasuredMoment::holding)
+      R1 += record.omega * record.omega * model.inertia * theta_w;
+    return R1 / theta_w;
+  };
+  const double w2 = record.omega * record.omega;
+  const std::complex<double> z = impedance(out.window);
+  out.added_inertia = -z.real() / w2;
   out.damping = z.imag() / record.omega;
+  if (out.periods >= 2) {  // stationarity: the first against the last whole period
+    const std::complex<double> first = impedance({out.window.begin, out.window.begin + period});
+    const std::complex<double> last = impedance({out.window.end - period, out.window.end});
+    out.added_inertia_change = -(last.real() - first.real()) / w2;
+    out.damping_change = (last.imag() - first.imag()) / record.omega;
+    out.drift = std::abs(last - first) / std::abs(z);
+  }
 
   // residual of the remainder about its own first harmonic (inertia removed in time domain here)
   const double w2i = record.omega * record.omega * model.inertia;
@@ -129,6 +142,57 @@ double pooled_quadratic_damping(std::span<const ForcedOscillationResult> fits) {
         "quadratic damping from forced runs: needs some frequency forced at two or more distinct "
         "amplitudes");
   return sxy / sxx;
+}
+
+StiffnessSplit split_added_stiffness(std::span<const ForcedOscillationResult> fits) {
+  // I_app = A_g − ΔK x with x = 1/ω², one line per amplitude group g (amplitudes within 5%):
+  // the in-phase moment of a particle float also depends on θa, and pooling the within-group
+  // deviations keeps that out of ΔK
+  std::vector<std::size_t> order(fits.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return fits[a].amplitude < fits[b].amplitude; });
+  std::vector<std::vector<std::size_t>> groups;
+  for (std::size_t i : order)
+    if (groups.empty() || fits[i].amplitude > 1.05 * fits[groups.back().front()].amplitude)
+      groups.push_back({i});
+    else
+      groups.back().push_back(i);
+  auto x_of = [&](std::size_t i) { return 1.0 / (fits[i].omega * fits[i].omega); };
+  double sxx = 0, sxy = 0, scale = 0;
+  std::vector<double> mx(groups.size()), my(groups.size());
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    for (std::size_t i : groups[g]) {
+      mx[g] += x_of(i);
+      my[g] += fits[i].added_inertia;
+    }
+    mx[g] /= static_cast<double>(groups[g].size());
+    my[g] /= static_cast<double>(groups[g].size());
+    for (std::size_t i : groups[g]) {
+      const double dx = x_of(i) - mx[g];
+      sxx += dx * dx;
+      sxy += dx * (fits[i].added_inertia - my[g]);
+      scale += mx[g] * mx[g];
+    }
+  }
+  if (!(sxx > 1e-12 * scale))
+    throw CalibrationError(
+        "added stiffness from forced runs: needs forced runs at two or more distinct frequencies "
+        "at one amplitude");
+  const double slope = sxy / sxx;  // = −ΔK
+  StiffnessSplit s;
+  s.added_stiffness = -slope;
+  double ss = 0;
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const double a = my[g] - slope * mx[g];
+    s.added_inertia += a / static_cast<double>(groups.size());
+    for (std::size_t i : groups[g]) {
+      const double e = fits[i].added_inertia - (a + slope * x_of(i));
+      ss += e * e;
+    }
+  }
+  s.residual = std::sqrt(ss / static_cast<double>(fits.size())) / std::abs(s.added_inertia);
+  return s;
 }
 
 }  // namespace wec::calibration

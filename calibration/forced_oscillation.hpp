@@ -49,6 +49,9 @@ struct ForcedOscillationResult {
   double motion_residual = 0.0;  // share of θ's fluctuation not in its first harmonic
   double moment_residual = 0.0;  // share of R's fluctuation not in its first harmonic
   int periods = 0;               // whole periods projected
+  // stationarity, from the first and the last projected period alone (0 with one period):
+  // I_a and B of the last less those of the first, and |Z_last − Z_first| / |Z|
+  double added_inertia_change = 0.0, damping_change = 0.0, drift = 0.0;
   TimeWindow window;
 };
 
@@ -72,5 +75,18 @@ DampingSplit split_quadratic_damping(std::span<const ForcedOscillationResult> sa
 // amplitudes, so a single noisy pair cannot dominate. Throws if no frequency has two distinct
 // amplitudes.
 double pooled_quadratic_damping(std::span<const ForcedOscillationResult> fits);
+
+// An added stiffness ΔK separated from the added inertia: the in-phase impedance of each fit,
+// I_app = −Re(R1/Θ)/ω² (its added_inertia), is taken as A_g − ΔK/ω² with one ΔK and, per
+// amplitude group g (amplitudes within 5%), one constant A_g; least squares over every fit
+// (I_app units). Identifiable only because ΔK/ω² varies over the band and A_g is assumed not
+// to: `residual` (RMS misfit / |A|) says how well that holds. The corrected I_a(ω) =
+// I_app + ΔK/ω². Throws unless some amplitude has two or more distinct frequencies.
+struct StiffnessSplit {
+  double added_stiffness = 0.0;  // ΔK, N·m/rad
+  double added_inertia = 0.0;    // A, the mean of A_g, kg·m² (the table keeps I_app + ΔK/ω²)
+  double residual = 0.0;         // RMS(I_app − A_g + ΔK/ω²) / |A|
+};
+StiffnessSplit split_added_stiffness(std::span<const ForcedOscillationResult> fits);
 
 }  // namespace wec::calibration

@@ -47,6 +47,7 @@ Device Device::scaled(double s) const {
   scale(d.hydro.radiation_damping, std::pow(s, 4.5));
   scale(d.hydro.excitation_amplitude, std::pow(s, 3));
   d.hydro.quadratic_damping *= std::pow(s, 5);
+  d.hydro.added_stiffness *= std::pow(s, 4);
   d.pto.stiffness *= std::pow(s, 4);
   d.pto.end_stop_stiffness *= std::pow(s, 4);
   d.source = fmt::format("{} (Froude-scaled x{:g})", source, s);
@@ -78,6 +79,7 @@ HydroTables read_hydro(const Section& s) {
   h.excitation_amplitude = read_table(s, "excitation_amplitude", n, Range::non_negative());
   h.excitation_phase = read_table(s, "excitation_phase", n, Range{});
   h.quadratic_damping = s.number("quadratic_damping", 0.0, Range::non_negative());
+  h.added_stiffness = s.number("added_stiffness", 0.0, Range{});
   return h;
 }
 

@@ -38,6 +38,10 @@ struct HydroTables {
   std::vector<double> excitation_amplitude;  // |X(ω)|, N·m per metre of wave amplitude
   std::vector<double> excitation_phase;      // rad
   double quadratic_damping = 0.0;            // B_q, N·m·s²/rad²
+  // ΔK, N·m/rad: a restoring moment −ΔK (θ − θ_eq) beyond the body's hydrostatics. 0 for a
+  // linear-theory file; an SPH calibration puts here the frequency-independent part of the
+  // forced-motion impedance that the particle float shows (docs/CALIBRATION.md)
+  double added_stiffness = 0.0;
 
   // Linear interpolation; outside the table the end value (clamped).
   double interpolate(const std::vector<double>& table, double w) const;
@@ -58,7 +62,7 @@ struct Device {
   std::string source;  // file name, or "synthetic"
 
   // Froude scaling by length factor s: lengths and depth ×s, mass ×s³, inertias ×s⁵,
-  // ω ×s^-1/2, B ×s^4.5, |X| ×s³, B_q ×s⁵, PTO stiffness ×s⁴ (angles unchanged).
+  // ω ×s^-1/2, B ×s^4.5, |X| ×s³, B_q ×s⁵, ΔK and PTO stiffness ×s⁴ (angles unchanged).
   Device scaled(double s) const;
   double diameter() const { return 2.0 * geometry.radius; }
 };

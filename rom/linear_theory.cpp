@@ -15,7 +15,7 @@ LinearCoefficients linearise(const Device& d, double omega) {
   c.inertia = d.geometry.inertia_about_hinge();
   c.added_inertia = d.hydro.added_inertia_at(omega);
   c.damping = d.hydro.damping_at(omega);
-  c.stiffness = hs.stiffness(c.theta_eq) + d.pto.stiffness;
+  c.stiffness = hs.stiffness(c.theta_eq) + d.hydro.added_stiffness + d.pto.stiffness;
   c.lever = d.pto.kind == PtoKind::Rotary ? 1.0 : d.geometry.pto_lever(c.theta_eq);
   c.excitation_amplitude = d.hydro.excitation_amplitude_at(omega);
   c.excitation_phase = d.hydro.excitation_phase_at(omega);

@@ -11,7 +11,7 @@ PitchModel::PitchModel(const Device& device, const Fidelity& fidelity, Excitatio
       excitation_(std::move(excitation)),
       hydrostatics_(device.geometry, device.water.density, device.water.gravity),
       theta_eq_(hydrostatics_.equilibrium_angle()),
-      K_(hydrostatics_.stiffness(theta_eq_)),
+      K_(hydrostatics_.stiffness(theta_eq_) + device.hydro.added_stiffness),
       dM_deta_(0.0),
       pto_(device.pto, device.geometry, theta_eq_, !fidelity.nonlinear_hydrostatics, K_) {
   if (fidelity_.nonlinear_hydrostatics) {
@@ -57,7 +57,9 @@ Moments PitchModel::moments(double t, const double* y) const {
   const double theta = y[0], w = y[1];
   Moments m;
   m.hydrostatic =
-      fidelity_.nonlinear_hydrostatics ? still_water_moment(theta) : -K_ * (theta - theta_eq_);
+      fidelity_.nonlinear_hydrostatics
+          ? still_water_moment(theta) - device_.hydro.added_stiffness * (theta - theta_eq_)
+          : -K_ * (theta - theta_eq_);
   m.excitation = excitation_.moment(t);
   if (fidelity_.nonlinear_froude_krylov) {
     const double eta = excitation_.elevation(t);

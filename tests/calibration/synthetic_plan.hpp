@@ -28,7 +28,11 @@ struct Truth {
     const double d = th - theta_eq;
     return -5000.0 * d - 3000.0 * d * d * d;
   }
-  double added(double w) const { return 150.0 + 20.0 * std::cos(w); }
+  double added_variation = 20.0;
+  double added(double w) const { return 150.0 + added_variation * std::cos(w); }
+  // ΔK: the "particle float" is a spring stiffer than its hydrostatics about θ_eq (0: not)
+  double added_stiffness = 0.0;
+  double restoring(double th) const { return hs(th) - added_stiffness * (th - theta_eq); }
   double damping(double w) const { return 100.0 + 30.0 * w; }
   double quadratic = 400.0;
   double decay_added = 160.0, decay_damping = 190.0;  // at the natural frequency
@@ -99,7 +103,7 @@ inline void write_synthetic_calibration(const std::string& dir, const Truth& tru
     if (!write_runs) continue;
     std::vector<double> t;
     for (int i = 0; i <= 1000; ++i) t.push_back(0.01 * i);
-    const PitchDecayModel body{truth.inertia, [truth](double th) { return truth.hs(th); }};
+    const PitchDecayModel body{truth.inertia, [truth](double th) { return truth.restoring(th); }};
     // at rest at θ_eq + rel until 0.5 s, released then
     std::vector<double> tr(t.begin() + 50, t.end());
     const auto th =
@@ -122,8 +126,8 @@ inline void write_synthetic_calibration(const std::string& dir, const Truth& tru
                 10 * T, T / 100, [&](double t) {
                   const double th = truth.theta_eq + a * std::sin(w * t);
                   const double v = a * w * std::cos(w * t), acc = -a * w * w * std::sin(w * t);
-                  const double total = truth.hs(th) - truth.added(w) * acc - truth.damping(w) * v -
-                                       truth.quadratic * v * std::abs(v);
+                  const double total = truth.restoring(th) - truth.added(w) * acc -
+                                       truth.damping(w) * v - truth.quadratic * v * std::abs(v);
                   const double gravity = -2000.0 * std::cos(th);
                   return std::vector<double>{th, total - gravity, gravity};
                 });

@@ -333,6 +333,83 @@ TEST(Calibrate, PoorFitsAndNegativeDampingAreReported) {
   EXPECT_NE(res.provenance.at("problems").find("negative radiation damping"), std::string::npos);
 }
 
+TEST(Calibrate, AnAddedStiffnessKeepsTheTotalInertiaPositive) {
+  // a float 80% stiffer than its hydrostatics, band-constant I_a: taken as inertia, the spring
+  // makes I + I_a negative at the long periods (and is a problem); split off as ΔK
+  // (calibration.added_stiffness = "forced") the table and the decay fit are the truth's
+  TempDir dir("calibrate_added_stiffness");
+  synthetic::Truth truth;
+  truth.added_stiffness = 4000.0;
+  truth.added_variation = 0.0;
+  truth.decay_added = truth.added(0.0);
+  synthetic::write_synthetic_calibration(dir.str(), truth);
+  std::ostringstream log;
+  const CalibrationPlan as_inertia = read_calibration_plan(dir.file("plan.toml"));
+  const auto runs = obtain_runs(as_inertia, {}, truth.version, log);
+  const CalibrationResult lumped = calibrate(as_inertia, runs, body_of(truth), "test");
+  const std::string all = calibration_summary(lumped);
+  EXPECT_NE(all.find("total inertia I + I_a"), std::string::npos) << all;
+  EXPECT_EQ(lumped.table.added_stiffness, 0.0);
+
+  const CalibrationPlan plan =
+      read_calibration_plan(dir.file("plan.toml"), {"calibration.added_stiffness=\"forced\""});
+  const CalibrationResult res = calibrate(plan, runs, body_of(truth), "test");
+  EXPECT_TRUE(res.problems.empty()) << calibration_summary(res);
+  EXPECT_NEAR(res.table.added_stiffness, truth.added_stiffness, 0.01 * truth.added_stiffness);
+  EXPECT_LT(res.stiffness.residual, 0.01);
+  for (std::size_t i = 0; i < res.table.omega.size(); ++i)
+    EXPECT_NEAR(res.table.added_inertia[i], truth.added(0.0), 0.01 * truth.added(0.0));
+  // the decays are fitted with M_hs − ΔK (θ − θ_eq): their constants come back too
+  EXPECT_NEAR(res.decay.parameters.added_inertia, truth.decay_added, 0.01 * truth.decay_added);
+  EXPECT_NEAR(res.decay.parameters.quadratic_damping, truth.quadratic, 0.01 * truth.quadratic);
+  EXPECT_NE(res.provenance.at("added_stiffness").find("ΔK"), std::string::npos);
+  const toml::table out = toml::parse(
+      device_file_text("[device]\nradius = 0.5\n", res.table, res.provenance, {"test header"}));
+  EXPECT_NEAR(out["hydrodynamics"]["added_stiffness"].value_or(0.0), truth.added_stiffness,
+              0.01 * truth.added_stiffness);
+  // an I_a that varies over the band as much as the spring would is not split silently
+  synthetic::Truth varying = truth;
+  varying.added_variation = 140.0;
+  TempDir dir2("calibrate_added_stiffness_varying");
+  synthetic::write_synthetic_calibration(dir2.str(), varying);
+  const CalibrationPlan plan2 =
+      read_calibration_plan(dir2.file("plan.toml"), {"calibration.added_stiffness=\"forced\""});
+  const CalibrationResult res2 =
+      calibrate(plan2, obtain_runs(plan2, {}, varying.version, log), body_of(varying), "test");
+  const std::string s2 = calibration_summary(res2);
+  EXPECT_NE(s2.find("not separable"), std::string::npos) << s2;
+  // an unknown source is refused, naming the key
+  const std::string bad = message_of([&] {
+    read_calibration_plan(dir.file("plan.toml"), {"calibration.added_stiffness=\"static\""});
+  });
+  EXPECT_NE(bad.find("added_stiffness"), std::string::npos) << bad;
+}
+
+TEST(Calibrate, WithoutQuadraticDampingTheTableHoldsTheEquivalentLinearDamping) {
+  // calibration.quadratic_damping = "none": B_q = 0 and B(ω) the mean over the amplitudes of
+  // B_eq = B + (8/3π) B_q ω θa; no free decay needed
+  TempDir dir("calibrate_bq_none");
+  synthetic::Truth truth;
+  truth.releases = {};
+  synthetic::write_synthetic_calibration(dir.str(), truth);
+  const CalibrationPlan plan =
+      read_calibration_plan(dir.file("plan.toml"), {"calibration.quadratic_damping=\"none\""});
+  std::ostringstream log;
+  const CalibrationResult res =
+      calibrate(plan, obtain_runs(plan, {}, truth.version, log), body_of(truth), "test");
+  EXPECT_TRUE(res.problems.empty()) << calibration_summary(res);
+  EXPECT_EQ(res.table.quadratic_damping, 0.0);
+  for (std::size_t i = 0; i < res.table.omega.size(); ++i) {
+    const double w = res.table.omega[i];
+    double mean = 0;
+    for (double a : truth.amplitudes)
+      mean += (truth.damping(w) + 8.0 / (3.0 * synthetic::pi) * truth.quadratic * w * a) /
+              static_cast<double>(truth.amplitudes.size());
+    EXPECT_NEAR(res.table.radiation_damping[i], mean, 0.01 * mean) << w;
+  }
+  EXPECT_NE(res.provenance.at("quadratic_damping").find("B_q = 0"), std::string::npos);
+}
+
 TEST(Calibrate, QuadraticDampingFromTheForcedRunsNeedsNoFreeDecay) {
   // calibration.quadratic_damping = "forced": B_q pooled over the forced runs' two amplitudes;
   // a plan without free decays is then complete, and the table is the same

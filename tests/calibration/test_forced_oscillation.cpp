@@ -136,6 +136,60 @@ TEST(ForcedOscillation, OneQuadraticDragPooledOverFrequencies) {
   EXPECT_THROW(pooled_quadratic_damping(single), CalibrationError);
 }
 
+TEST(ForcedOscillation, ANonStationaryRecordShowsItsDrift) {
+  // a stationary record has no drift; one whose added inertia grows linearly in time (as waves
+  // back from the tank walls build up) shows the change between its first and last period
+  const Truth b;
+  const double omega = 3.0, T = 2 * pi / omega;
+  const Series steady = forced(b, omega, 0.08, false);
+  const auto r0 = fit(steady, omega, model_of(b, MeasuredMoment::fluid));
+  EXPECT_LT(r0.drift, 1e-6);
+  EXPECT_NEAR(r0.added_inertia_change, 0.0, 1e-6 * b.added);
+  Series growing = steady;
+  const double rate = 40.0;  // kg·m² per second
+  for (std::size_t i = 0; i < growing.t.size(); ++i) {
+    const double acc = -0.08 * omega * omega * std::sin(omega * growing.t[i] + 0.3);
+    growing.moment[i] -= rate * (growing.t[i] - 1.3) * acc;
+  }
+  const auto r = fit(growing, omega, model_of(b, MeasuredMoment::fluid));
+  ASSERT_GE(r.periods, 2);
+  // first and last projected periods are (periods − 1) periods apart
+  EXPECT_NEAR(r.added_inertia_change, rate * (r.periods - 1) * T, 0.02 * rate * r.periods * T);
+  EXPECT_NEAR(r.damping_change, 0.0, 0.02 * b.damping);
+  EXPECT_GT(r.drift, 0.1);
+}
+
+TEST(ForcedOscillation, AnAddedStiffnessSplitsFromInertiaConstantOverTheBand) {
+  // in-phase impedance I_app = A(θa) − ΔK/ω², the A of each amplitude its own (a particle
+  // float's added inertia grows with θa): one ΔK recovered exactly, A the mean of the two
+  auto result = [](double omega, double amp, double a) {
+    ForcedOscillationResult r;
+    r.omega = omega;
+    r.amplitude = amp;
+    r.added_inertia = a - 12000.0 / (omega * omega);
+    return r;
+  };
+  std::vector<ForcedOscillationResult> fits;
+  for (double omega : {1.7, 2.2, 3.3, 4.5, 6.3}) {
+    fits.push_back(result(omega, 0.05, 1300.0));
+    fits.push_back(result(omega, 0.1 * (1 + 0.01 * omega), 1600.0));  // θa realised within 5%
+  }
+  const StiffnessSplit s = split_added_stiffness(fits);
+  EXPECT_NEAR(s.added_stiffness, 12000.0, 1e-6);
+  EXPECT_NEAR(s.added_inertia, 1450.0, 1e-6);
+  EXPECT_LT(s.residual, 1e-9);
+  // pooled over amplitudes without the groups, the 300 kg·m² gap would be misfit: it is not
+  // there, so the groups were formed; an I_a varying like 1/ω² is indistinguishable from a
+  // spring and is taken as one (the residual cannot tell), one that varies otherwise shows
+  std::vector<ForcedOscillationResult> wavy;
+  for (double omega : {1.7, 2.2, 3.3, 4.5, 6.3})
+    wavy.push_back(result(omega, 0.05, 1300.0 + 400.0 * std::sin(2.0 * omega)));
+  EXPECT_GT(split_added_stiffness(wavy).residual, 0.1);
+  // one frequency per amplitude: nothing to separate
+  std::vector<ForcedOscillationResult> single{fits[0], fits[3]};
+  EXPECT_THROW(split_added_stiffness(single), CalibrationError);
+}
+
 TEST(ForcedOscillation, UnusableRecordsAreRefused) {
   const Truth b;
   Series s = forced(b, 3.0, 0.05, true, 1);

@@ -49,7 +49,7 @@ TEST(RomIdentification, FreeDecayWithTheRomAsModelWithinOnePercent) {
   const RomDevice s;
   const auto records = s.records({0.05, 0.15});
   FreeDecayOptions opt;
-  opt.simulator = s.body.decay_simulator;
+  opt.simulator = s.body.decay_simulator_for(0.0);
   const FreeDecayFit f = fit_free_decay(records, {s.body.inertia, s.body.hydrostatic_moment}, opt);
   expect_recovered(f, 0.01);
   for (double r : f.residual) EXPECT_LT(r, 1e-4);

@@ -44,7 +44,10 @@ TEST(DeviceFile, OptionalKeys) {
   std::string t = synthetic_device_toml();
   t = replace_line(t, "kind", "kind = \"rotary\"\nend_stops = [-0.3, 0.4]");
   t += "\n[model]\nfidelity = \"+radiation-memory\"\n";
+  EXPECT_EQ(read(t).hydro.added_stiffness, 0.0);  // absent: no stiffness beyond the geometry's
+  t = replace_line(t, "quadratic_damping", "quadratic_damping = 0.0\nadded_stiffness = -1234.5");
   const Device d = read(t);
+  EXPECT_DOUBLE_EQ(d.hydro.added_stiffness, -1234.5);
   EXPECT_EQ(d.pto.kind, PtoKind::Rotary);
   ASSERT_TRUE(d.pto.end_stops.has_value());
   EXPECT_DOUBLE_EQ((*d.pto.end_stops)[1], 0.4);
@@ -89,8 +92,10 @@ TEST(DeviceFile, BadFidelityNamesTheKey) {
 }
 
 TEST(DeviceFile, FroudeScaling) {
-  const Device d = testing::synthetic_device();
+  Device d = testing::synthetic_device();
+  d.hydro.added_stiffness = 7000.0;
   const Device s = d.scaled(5.0);
+  EXPECT_NEAR(s.hydro.added_stiffness / d.hydro.added_stiffness, 625.0, 1e-9);  // a moment / rad
   EXPECT_NEAR(s.water.depth, 15.0, 1e-12);
   EXPECT_NEAR(s.geometry.mass / d.geometry.mass, 125.0, 1e-9);
   EXPECT_NEAR(s.hydro.omega[3] / d.hydro.omega[3], 1 / std::sqrt(5.0), 1e-12);

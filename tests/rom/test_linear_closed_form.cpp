@@ -4,8 +4,10 @@
 
 #include <cmath>
 
+#include "rom/hydrostatics.hpp"
 #include "rom/linear_theory.hpp"
 #include "rom/optimise.hpp"
+#include "rom/pitch_model.hpp"
 #include "rom/power.hpp"
 #include "tests/rom/synthetic_device.hpp"
 
@@ -86,6 +88,37 @@ TEST(LinearTheory, RotaryOptimumIsLinearOptimumTimesLeverSquared) {
 
 namespace wec::rom {
 namespace {
+
+// An added stiffness ΔK (an SPH calibration's) is a spring about θ_eq at every model level: in
+// the closed form's K, in the linear CVODE model (which must still match the closed form), and
+// on top of the exact hydrostatic moment.
+TEST(LinearTheory, AddedStiffnessIsASpringAboutEquilibriumAtEveryLevel) {
+  Device d = testing::synthetic_device();
+  const Hydrostatics hs(d.geometry, d.water.density, d.water.gravity);
+  const double K = hs.stiffness(hs.equilibrium_angle());
+  d.hydro.added_stiffness = 0.6 * K;
+  const double T = 2.8, H = 0.1;
+  const RegularPowerProblem p(d, Fidelity::parse("linear"), H, T);
+  EXPECT_NEAR(p.linear().stiffness, 1.6 * K, 1e-9 * K);
+  const double C = linear_optimal_damping(p.linear());
+  const LinearResponse exact = linear_response(p.linear(), 0.5 * H, C);
+  const Simulation s = p.run(C);
+  EXPECT_NEAR(s.mean_power / exact.power, 1.0, 0.005);
+  // without ΔK the optimum is elsewhere: the test above is not blind to it
+  Device plain = d;
+  plain.hydro.added_stiffness = 0.0;
+  EXPECT_GT(std::abs(linear_optimal_damping(linearise(plain, 2 * M_PI / T)) / C - 1.0), 0.1);
+  // nonlinear hydrostatics: the exact moment less ΔK (θ − θ_eq)
+  const Excitation none = Excitation::regular(d.hydro, 0.0, T, 0.0);
+  const PitchModel with(d, Fidelity::parse("nonlinear-hydrostatics"), none);
+  const PitchModel without(plain, Fidelity::parse("nonlinear-hydrostatics"), none);
+  for (double dth : {-0.2, 0.05, 0.3}) {
+    const double y[2] = {with.theta_eq() + dth, 0.0};
+    EXPECT_NEAR(with.moments(0.0, y).hydrostatic - without.moments(0.0, y).hydrostatic,
+                -0.6 * K * dth, 1e-6 * K)
+        << dth;
+  }
+}
 
 // The README's main job at the linear level: NLopt on the shipped device file against the
 // closed form, with the default (linear-optimum-centred) bracket the CLI uses.

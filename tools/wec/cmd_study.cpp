@@ -226,7 +226,7 @@ int study_accuracy(const StudyOptions& o) {
       const RunRecord rec = obtain(o, runs, "decay_" + dp_tag(dp), o.decay_scene, e, dp, l);
       calibration::DecayRecord d{"decay_" + dp_tag(dp), rec.time, rec.channel(o.body + ".theta")};
       calibration::FreeDecayOptions fo;
-      fo.simulator = body.decay_simulator;
+      fo.simulator = body.decay_simulator_for(0.0);  // with body.hydrostatic_moment: geometry only
       const std::vector<calibration::DecayRecord> one{d};
       // the damped period from the first extrema after release (robust to an SPH equilibrium
       // that differs from the ROM's, which a whole-trajectory fit about the ROM's θ_eq is not)
