@@ -53,6 +53,9 @@ TEST(ShippedPlans, ThreeDimensionalPlanReadsAndItsScenesLoad) {
   EXPECT_EQ(plan.of_kind(RunKind::fixed).size(), 5u);
   EXPECT_EQ(plan.of_kind(RunKind::empty_tank).size(), 5u);
   EXPECT_EQ(plan.elevation_channel, "eta_x5");
+  // the particle float's fits (docs/CALIBRATION.md): ΔK from the forced runs, no B_q
+  EXPECT_EQ(plan.added_stiffness, AddedStiffnessSource::forced);
+  EXPECT_EQ(plan.quadratic_damping, QuadraticDampingSource::none);
   // every run 3D, in one tank
   for (const auto& run : plan.runs) {
     const std::string scene = run_scene_file(plan, run);
