@@ -93,8 +93,12 @@ std::shared_ptr<const MotionLaw> motion_law(const Section& s) {
     const auto t = s.numbers("time");
     const auto v = s.numbers("value");
     if (t.size() != v.size()) s.fail("value", "must have as many entries as 'time'");
+    const auto interpolation =
+        s.choice("interpolation", {"spline", "monotone"}, "spline") == "monotone"
+            ? TabulatedLaw::Interpolation::monotone
+            : TabulatedLaw::Interpolation::spline;
     try {
-      return std::make_shared<TabulatedLaw>(t, v);
+      return std::make_shared<TabulatedLaw>(t, v, interpolation);
     } catch (const MotionError& e) {
       s.fail("time", e.what());
     }

@@ -73,15 +73,28 @@ double RampedHarmonics::accel(double t) const {
   return ramp_.accel(tau) * s + 2.0 * ramp_.rate(tau) * ds + ramp_.value(tau) * dds;
 }
 
-TabulatedLaw::TabulatedLaw(std::vector<double> t, std::vector<double> s)
-    : t_(std::move(t)), s_(std::move(s)) {
+TabulatedLaw::TabulatedLaw(std::vector<double> t, std::vector<double> s,
+                           Interpolation interpolation)
+    : interpolation_(interpolation), t_(std::move(t)), s_(std::move(s)) {
   if (t_.size() < 2 || t_.size() != s_.size())
     throw MotionError("motion table: needs at least two (t, value) pairs of equal length");
   for (std::size_t i = 1; i < t_.size(); ++i)
     if (!(t_[i] > t_[i - 1])) throw MotionError("motion table: times must increase strictly");
-  // natural cubic spline: second derivatives m_ from the tridiagonal system (Thomas algorithm)
   const std::size_t n = t_.size();
   m_.assign(n, 0.0);
+  if (interpolation_ == Interpolation::monotone) {
+    // Fritsch–Carlson: 0 at a local extremum, else a weighted harmonic mean of the neighbouring
+    // secant slopes (never steeper than 3x the smaller one, so each segment stays monotone)
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+      const double h0 = t_[i] - t_[i - 1], h1 = t_[i + 1] - t_[i];
+      const double d0 = (s_[i] - s_[i - 1]) / h0, d1 = (s_[i + 1] - s_[i]) / h1;
+      if (d0 * d1 <= 0.0) continue;
+      const double w0 = 2 * h1 + h0, w1 = h1 + 2 * h0;
+      m_[i] = (w0 + w1) / (w0 / d0 + w1 / d1);
+    }
+    return;
+  }
+  // natural cubic spline: second derivatives m_ from the tridiagonal system (Thomas algorithm)
   if (n < 3) return;
   std::vector<double> diag(n, 1.0), upper(n, 0.0), rhs(n, 0.0);
   for (std::size_t i = 1; i + 1 < n; ++i) {
@@ -107,7 +120,13 @@ double TabulatedLaw::value(double t) const {
   if (t <= t_.front()) return s_.front();
   if (t >= t_.back()) return s_.back();
   const std::size_t i = segment(t);
-  const double h = t_[i + 1] - t_[i], a = (t_[i + 1] - t) / h, b = 1 - a;
+  const double h = t_[i + 1] - t_[i];
+  if (interpolation_ == Interpolation::monotone) {
+    const double x = (t - t_[i]) / h, x2 = x * x, x3 = x2 * x;
+    return (2 * x3 - 3 * x2 + 1) * s_[i] + (x3 - 2 * x2 + x) * h * m_[i] +
+           (3 * x2 - 2 * x3) * s_[i + 1] + (x3 - x2) * h * m_[i + 1];
+  }
+  const double a = (t_[i + 1] - t) / h, b = 1 - a;
   return a * s_[i] + b * s_[i + 1] +
          ((a * a * a - a) * m_[i] + (b * b * b - b) * m_[i + 1]) * h * h / 6;
 }
@@ -115,7 +134,13 @@ double TabulatedLaw::value(double t) const {
 double TabulatedLaw::rate(double t) const {
   if (t <= t_.front() || t >= t_.back()) return 0.0;
   const std::size_t i = segment(t);
-  const double h = t_[i + 1] - t_[i], a = (t_[i + 1] - t) / h, b = 1 - a;
+  const double h = t_[i + 1] - t_[i];
+  if (interpolation_ == Interpolation::monotone) {
+    const double x = (t - t_[i]) / h, x2 = x * x;
+    return (6 * x2 - 6 * x) * (s_[i] - s_[i + 1]) / h + (3 * x2 - 4 * x + 1) * m_[i] +
+           (3 * x2 - 2 * x) * m_[i + 1];
+  }
+  const double a = (t_[i + 1] - t) / h, b = 1 - a;
   return (s_[i + 1] - s_[i]) / h - (3 * a * a - 1) / 6 * h * m_[i] +
          (3 * b * b - 1) / 6 * h * m_[i + 1];
 }
@@ -123,7 +148,14 @@ double TabulatedLaw::rate(double t) const {
 double TabulatedLaw::accel(double t) const {
   if (t <= t_.front() || t >= t_.back()) return 0.0;
   const std::size_t i = segment(t);
-  const double a = (t_[i + 1] - t) / (t_[i + 1] - t_[i]);
+  const double h = t_[i + 1] - t_[i];
+  if (interpolation_ == Interpolation::monotone) {
+    const double x = (t - t_[i]) / h;
+    return ((12 * x - 6) * (s_[i] - s_[i + 1]) / h + (6 * x - 4) * m_[i] +
+            (6 * x - 2) * m_[i + 1]) /
+           h;
+  }
+  const double a = (t_[i + 1] - t) / h;
   return a * m_[i] + (1 - a) * m_[i + 1];
 }
 

@@ -52,18 +52,26 @@ class RampedHarmonics final : public MotionLaw {
   double start_, offset_;
 };
 
-// Table of (t_i, s_i), strictly increasing t, interpolated by a natural cubic spline (value,
-// velocity and acceleration continuous); constant beyond the ends.
+// Table of (t_i, s_i), strictly increasing t; constant beyond the ends. Interpolated by
+// - `spline`: a natural cubic spline (value, velocity and acceleration continuous), which
+//   overshoots a ramp-and-hold table (0.1 rad asked, 0.22 reached: docs/CALIBRATION.md);
+// - `monotone`: piecewise cubic Hermite with Fritsch–Carlson slopes (PCHIP): no overshoot, value
+//   and velocity continuous, acceleration jumps at the knots; zero slope at both ends, so the
+//   velocity is continuous into the constant parts too.
 class TabulatedLaw final : public MotionLaw {
  public:
-  TabulatedLaw(std::vector<double> t, std::vector<double> s);
+  enum class Interpolation { spline, monotone };
+  TabulatedLaw(std::vector<double> t, std::vector<double> s,
+               Interpolation interpolation = Interpolation::spline);
   double value(double t) const override;
   double rate(double t) const override;
   double accel(double t) const override;
 
  private:
   std::size_t segment(double t) const;
-  std::vector<double> t_, s_, m_;  // m_: spline second derivatives
+  Interpolation interpolation_;
+  std::vector<double> t_, s_;
+  std::vector<double> m_;  // spline: second derivatives; monotone: slopes ds/dt at the knots
 };
 
 }  // namespace wec::sph

@@ -1,5 +1,6 @@
 #include "sph/bodies/motion_law.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -35,6 +36,39 @@ TEST(MotionLaw, RampedHarmonicsDerivativesAreConsistent) {
   EXPECT_NEAR(linear.value(1.0), 0.5 * 0.2 * std::sin(2.5), 1e-14);
   EXPECT_THROW(Ramp::parse("smooth"), MotionError);
   EXPECT_THROW(RampedHarmonics(0.0, {}, Ramp{}), MotionError);
+}
+
+TEST(MotionLaw, MonotoneTableHoldsARampWithoutOvershoot) {
+  // ramp 0 -> 0.1 rad over [1, 2] s, hold to 4 s: the spline overshoots, PCHIP does not
+  const std::vector<double> t{0.0, 1.0, 2.0, 4.0}, s{0.0, 0.0, 0.1, 0.1};
+  const TabulatedLaw spline(t, s);
+  const TabulatedLaw law(t, s, TabulatedLaw::Interpolation::monotone);
+  double spline_max = 0;
+  for (double x = -0.5; x < 4.5; x += 0.001) {
+    spline_max = std::max(spline_max, spline.value(x));
+    EXPECT_GE(law.value(x), -1e-15) << x;  // round-off of the Hermite basis on a flat segment
+    EXPECT_LE(law.value(x), 0.1 + 1e-15) << x;
+    EXPECT_GE(law.rate(x), -1e-12) << x;
+  }
+  EXPECT_GT(spline_max, 0.105);  // the case the option is for
+  for (std::size_t i = 0; i < t.size(); ++i) EXPECT_NEAR(law.value(t[i]), s[i], 1e-15);
+  // rate and accel are the derivatives of value and rate; the rate is continuous at the knots
+  // and into the constant ends
+  const double e = 1e-6;
+  for (double x : {0.5, 1.3, 1.5, 1.9, 2.7}) {
+    EXPECT_NEAR(law.rate(x), (law.value(x + e) - law.value(x - e)) / (2 * e), 1e-7) << x;
+    EXPECT_NEAR(law.accel(x), (law.rate(x + e) - law.rate(x - e)) / (2 * e), 1e-5) << x;
+  }
+  for (double knot : {1.0, 2.0, 4.0})
+    EXPECT_NEAR(law.rate(knot - 1e-9), law.rate(knot + 1e-9), 1e-6) << knot;
+  // on a smooth monotone curve PCHIP is close to it
+  std::vector<double> tt, ss;
+  for (int i = 0; i <= 100; ++i) {
+    tt.push_back(0.01 * i);
+    ss.push_back(std::tanh(3 * tt.back()));
+  }
+  const TabulatedLaw smooth(tt, ss, TabulatedLaw::Interpolation::monotone);
+  for (double x = 0.05; x < 0.95; x += 0.0137) EXPECT_NEAR(smooth.value(x), std::tanh(3 * x), 1e-6);
 }
 
 TEST(MotionLaw, TableIsASmoothSpline) {
