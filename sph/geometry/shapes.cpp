@@ -167,6 +167,17 @@ class Difference final : public Shape {
   ShapePtr a_, b_;
 };
 
+class Inset final : public Shape {
+ public:
+  Inset(ShapePtr s, double depth) : s_(std::move(s)), depth_(depth) {}
+  double sdf(const Eigen::Vector3d& p) const override { return s_->sdf(p) + depth_; }
+  Aabb bounds() const override { return s_->bounds(); }  // still contains the smaller shape
+
+ private:
+  ShapePtr s_;
+  double depth_;
+};
+
 class Transformed final : public Shape {
  public:
   Transformed(ShapePtr s, const Eigen::Matrix3d& r, const Eigen::Vector3d& t)
@@ -244,6 +255,11 @@ ShapePtr intersect(std::vector<ShapePtr> parts) {
 
 ShapePtr subtract(ShapePtr from, ShapePtr removed) {
   return std::make_shared<Difference>(std::move(from), std::move(removed));
+}
+
+ShapePtr inset(ShapePtr shape, double depth) {
+  require(depth >= 0.0, "inset: depth must not be negative");
+  return depth == 0.0 ? shape : std::make_shared<Inset>(std::move(shape), depth);
 }
 
 ShapePtr transformed(ShapePtr shape, const Eigen::Matrix3d& rotation,

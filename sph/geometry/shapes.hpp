@@ -55,6 +55,9 @@ ShapePtr polygon_prism(const std::vector<Eigen::Vector2d>& xz, double y_lo, doub
 ShapePtr unite(std::vector<ShapePtr> parts);
 ShapePtr intersect(std::vector<ShapePtr> parts);
 ShapePtr subtract(ShapePtr from, ShapePtr removed);
+// The shape moved `depth` inwards along its surface normal (sdf + depth: exact for an exact sdf,
+// a close bound where unions and differences meet at edges). Parts thinner than 2 depth vanish.
+ShapePtr inset(ShapePtr shape, double depth);
 // Rigid placement: points of the result are rotation * p + translation for p in `shape`.
 ShapePtr transformed(ShapePtr shape, const Eigen::Matrix3d& rotation,
                      const Eigen::Vector3d& translation);

@@ -64,6 +64,12 @@ std::optional<BodyParticles> build_shape_particles(const std::string& shape, con
                                                    const SceneContext& ctx) {
   auto solid = build_scene_shape(shape, body, ctx.dim);
   if (!solid) return std::nullopt;
+  // DBC keeps the fluid about dp/2 off the outer particle layer, so a body filled to its true
+  // surface acts as one dp/2 larger (2D float, dp 0.1 m: hydrostatic stiffness +14%, and +1.7%
+  // with the hull inset by dp/2: docs/CALIBRATION.md); the inset fills the hull that much smaller
+  // and cuts the fluid around that, so the fluid meets the true hull
+  const double inset_dp = body.number("surface_inset_dp", 0.0, Range::closed(0.0, 2.0));
+  solid = geometry::inset(solid, inset_dp * ctx.dp);
   // a hinged body released from theta0 is generated in that pose (the fluid is cut around it)
   if (body.string("motion", "fixed") == "hinge") {
     const Section h = body.section("hinge");
@@ -85,6 +91,8 @@ std::optional<BodyParticles> build_shape_particles(const std::string& shape, con
     // layers parallel to the sides of a 2D polygonal section (the wedge) instead of a staircase
     if (shape != "wedge" || ctx.dim != 2)
       body.fail("particles", "'sides' is implemented for the 2D wedge only");
+    if (inset_dp != 0.0)
+      body.fail("surface_inset_dp", "is implemented for particles = 'lattice' only");
     if (body.string("motion", "fixed") == "hinge")
       body.fail("particles", "'sides' is not implemented for a hinged body");
     try {

@@ -1,5 +1,6 @@
 // SPH runs with moving bodies at quick resolutions (issue 3 tests): the hinged 2D float in still
 // water, a PTO-damped hinge's energy bookkeeping, a huge PTO damping, the wave maker's paddle.
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -7,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "sph/bodies/pto.hpp"
+#include "sph/geometry/shapes.hpp"
 #include "sph/input/parameter_dictionary.hpp"
 #include "tests/sph/scene_run.hpp"
 
@@ -80,4 +82,43 @@ TEST(BodyScenes, HugePtoDampingHoldsTheFloat) {
   for (double r : s.column("density_max")) EXPECT_LT(r, 1030.0);
   for (double r : s.column("density_min")) EXPECT_GT(r, 970.0);
   expect_healthy(*scene.simulation);
+}
+
+TEST(BodyScenes, SurfaceInsetFillsTheHullThatMuchSmallerAndTheFluidMeetsTheHull) {
+  // surface_inset_dp = 0.5: every particle of the float lies at least dp/2 inside the true hull
+  // (sdf of the scene's shape), and the fluid fills the layer it leaves
+  const double dp = 0.05;
+  auto build = [&](double inset) {
+    auto d = wec::input::Dictionary::from_string(
+        st::read_text(st::case_file("wavestar_still_2d.toml")), "wavestar_still_2d.toml");
+    d->set("domain.dp=" + std::to_string(dp));
+    d->set("bodies.float.surface_inset_dp=" + std::to_string(inset));
+    return build_scene(*d);
+  };
+  const Scene plain = build(0.0), inset = build(0.5);
+  // the scene's hull (its [[bodies]] numbers), theta0 = 0
+  const auto hull = wec::geometry::float_body(
+      {0.5, 0.22, Eigen::Vector3d(5.0, 0.0, 0.1), Eigen::Vector3d(3.402, 0.0, 1.694), 0.05});
+  auto deepest_sdf = [&hull](const Scene& s, double& body_count) {
+    const Particles& p = s.simulation->particles();
+    int float_index = -1;
+    for (std::size_t b = 0; b < s.simulation->bodies().size(); ++b)
+      if (s.simulation->bodies()[b].name == "float") float_index = static_cast<int>(b);
+    EXPECT_GE(float_index, 0);
+    double worst = -1e9;
+    body_count = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.body[i] != float_index) continue;
+      body_count += 1;
+      const Eigen::Vector3d x(p.position[i * 2], 0.0, p.position[i * 2 + 1]);
+      worst = std::max(worst, hull->sdf(x));
+    }
+    return worst;
+  };
+  double n_plain = 0, n_inset = 0;
+  const double outer_plain = deepest_sdf(plain, n_plain), outer_inset = deepest_sdf(inset, n_inset);
+  EXPECT_GT(outer_plain, -0.5 * dp);  // without: the outer layer within dp/2 of the hull
+  EXPECT_LE(outer_inset, -0.5 * dp + 1e-12);
+  EXPECT_LT(n_inset, n_plain);
+  EXPECT_GT(inset.simulation->fluid_count(), plain.simulation->fluid_count());
 }

@@ -183,3 +183,16 @@ TEST(Shapes, ConvexPolygonLayersFollowTheSides) {
                ShapeError);                                              // clockwise
   EXPECT_THROW(convex_polygon_layers(w.outline(), 0.1, 3), ShapeError);  // thinner than 3 layers
 }
+
+TEST(Shapes, InsetMovesTheSurfaceInwards) {
+  // sdf + depth: a sphere of r inset by d is the sphere of r − d, and so is its fill
+  const double r = 0.2, d = 0.05, dp = 0.01;
+  auto s = sphere(Vector3d(0.503, 0.0, 0.41), r);
+  auto in = inset(s, d);
+  for (const Vector3d& p :
+       {Vector3d(0.503, 0.0, 0.41), Vector3d(0.7, 0.0, 0.41), Vector3d(0.9, 0.3, -0.1)})
+    EXPECT_NEAR(in->sdf(p), s->sdf(p) + d, 1e-15);
+  EXPECT_NEAR(filled_measure(*in, Lattice::centred(2, dp)) / (M_PI * (r - d) * (r - d)), 1.0, 0.01);
+  EXPECT_EQ(inset(s, 0.0), s);
+  EXPECT_THROW(inset(s, -0.1), ShapeError);
+}
