@@ -152,6 +152,13 @@ TEST(BadInput, SideParticlesOnlyForTheWedge) {
       "side_height = 0.1\nparticles = ";
   expect_located_error("sides_word", replace(kScene, box, wedge + "\"staircase\""), 25,
                        "particles");
+  // the hull inset is for lattice particles only, and within 0..2 dp
+  expect_located_error("sides_inset",
+                       replace(kScene, box, wedge + "\"sides\"\nsurface_inset_dp = 0.5"), 26,
+                       "surface_inset_dp");
+  expect_located_error("inset_range",
+                       replace(kScene, box, wedge + "\"lattice\"\nsurface_inset_dp = 3.0"), 26,
+                       "surface_inset_dp");
   const Outcome o = run_scene_text("sides_wedge", replace(kScene, box, wedge + "\"sides\""));
   EXPECT_EQ(o.result.status, 0) << o.result.err;
 }
