@@ -260,10 +260,10 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const std::vector<Obtai
                                     res.decay.equilibrium_offset[i], res.decay.static_moment[i]));
     p["equilibrium_offset"] = fmt::format(
         "SPH free decay fit: each SPH decay oscillates about θ_eq + Δ (θ_eq = {:.6g} rad from the "
-        "ROM's hydrostatics, K = {:.6g} N·m/rad): {}. A particle-model artefact (the DBC gap and a "
-        "release-dependent rest angle, docs/CALIBRATION.md), fitted so as not to bias the "
-        "damping, and not carried into the ROM",
-        res.decay.equilibrium_angle, res.decay.stiffness, join(offsets, "; "));
+        "ROM's hydrostatics, K = {:.6g} N·m/rad{}): {}. A particle-model artefact (the DBC gap, "
+        "docs/CALIBRATION.md), fitted so as not to bias the damping, and not carried into the ROM",
+        res.decay.equilibrium_angle, res.decay.stiffness, dk != 0.0 ? " with ΔK" : "",
+        join(offsets, "; "));
   }
   const std::string decay_text =
       decays.empty()
@@ -342,10 +342,10 @@ std::string calibration_summary(const CalibrationResult& r) {
     s << fmt::format(
         "free decay ({} runs): natural period {:.4f} s, I_a(ω_n) {:.5g} kg·m², "
         "B(ω_n) {:.5g} N·m·s/rad, B_q {:.5g} N·m·s²/rad², ζ {:.4f}, {} evaluations; "
-        "θ_eq {:.5g} rad, K {:.5g} N·m/rad (the ROM's hydrostatics)\n",
+        "θ_eq {:.5g} rad, K {:.5g} N·m/rad (the ROM's hydrostatics{})\n",
         r.decay_runs.size(), d.natural_period, d.parameters.added_inertia,
         d.parameters.linear_damping, d.parameters.quadratic_damping, d.damping_ratio, d.evaluations,
-        d.equilibrium_angle, d.stiffness);
+        d.equilibrium_angle, d.stiffness, r.stiffness.added_stiffness != 0.0 ? " + ΔK" : "");
   for (std::size_t i = 0; i < r.decay_runs.size(); ++i)
     s << fmt::format("  {:<24} residual {:.3g}, equilibrium offset Δ {:.5g} rad (M_0 {:.5g} N·m)\n",
                      r.decay_runs[i], d.residual[i], d.equilibrium_offset[i], d.static_moment[i]);
