@@ -8,7 +8,8 @@
       natural period and damping of float.theta: least-squares damped-sinusoid fit (+ zero crossings)
   plot_validation.py zhao RUN_DIR... [--label ... --out fig.png]
       wedge V(t), force on 0.2 m vs the Zhao 1996 data (measured and the paper's 2-D nonlinear)
-  plot_validation.py forced RUN_DIR... [--body float --settle-periods 2 --periods 2]
+  plot_validation.py forced RUN_DIR... [--body float --settle-periods 2 --periods 2 --with-gravity
+                                        --fit-stiffness]
       forced pitch runs: first-harmonic impedance Z = R1/Θ of the fluid moment (R = -M_fluid):
       B_eq = Im Z / ω (free of any hydrostatic model: the static moment is in phase with θ) and
       Re Z = K_static - ω² I_a, before `wec calibrate` has the whole plan
@@ -16,6 +17,7 @@ Prints one line per number; writes a PNG if --out is given.
 """
 import argparse
 import os
+import sys
 
 import h5py
 import numpy as np
@@ -213,14 +215,24 @@ def zhao(a):
 
 def forced(a):
     import tomllib
+    rows = []
     for run in a.run:
         with h5py.File(os.path.join(run, "run.h5"), "r") as f:
-            scene = tomllib.loads(f.attrs["scene"])
+            f_text = f.attrs["scene"]
+            f_text = f_text.decode() if isinstance(f_text, bytes) else f_text
+            scene = tomllib.loads(f_text)
         body = next(b for b in scene["bodies"] if b.get("name") == a.body) if isinstance(
             scene["bodies"], list) else scene["bodies"][a.body]
         T = float(body["prescribed"]["period"])
+        # a `wec run --set` override is kept in the stored text as a "# --set KEY=VALUE" line
+        key = f"# --set bodies.{a.body}.prescribed.period="
+        for line in f_text.splitlines():
+            if line.startswith(key):
+                T = float(line[len(key):])
         s = series(run)
         t, th, m = s["time"], s[a.body + ".theta"], s[a.body + ".moment_fluid"]
+        if a.with_gravity:
+            m = m + s[a.body + ".moment_gravity"]
         w = 2 * np.pi / T
         t0 = a.settle_periods * T
         t1 = t0 + a.periods * T
@@ -232,6 +244,17 @@ def forced(a):
         Z = -phasor(m) / phasor(th)
         print(f"{run}: T = {T:g} s, theta_a = {abs(phasor(th)):.4f} rad, window [{t0:.2f}, {t1:.2f}] s: "
               f"B_eq = {Z.imag / w:.5g} N.m.s/rad, Re Z = {Z.real:.5g} N.m/rad")
+        rows.append((w, Z.real))
+    if a.fit_stiffness:
+        # Re Z = K − ω² A over the runs: the restoring stiffness the particle body shows (with
+        # --with-gravity, gravity + buoyancy) and a band-constant added inertia (docs/CALIBRATION.md)
+        if len(rows) < 2:
+            sys.exit("--fit-stiffness needs runs at two or more periods")
+        w2 = np.array([r[0] ** 2 for r in rows]); re = np.array([r[1] for r in rows])
+        slope, K = np.polyfit(w2, re, 1)
+        misfit = np.sqrt(np.mean(((re - (K + slope * w2)) / w2) ** 2))
+        print(f"Re Z = K - w^2 A over {len(rows)} runs: K = {K:.5g} N.m/rad, A = {-slope:.5g} kg.m^2, "
+              f"misfit {misfit:.3g} kg.m^2")
 
 
 def main():
@@ -264,6 +287,8 @@ def main():
     fo.add_argument("--body", default="float")
     fo.add_argument("--settle-periods", type=float, default=2.0, help="window starts after (periods)")
     fo.add_argument("--periods", type=float, default=2.0, help="window length (periods)")
+    fo.add_argument("--with-gravity", action="store_true", help="moment_fluid + moment_gravity")
+    fo.add_argument("--fit-stiffness", action="store_true", help="fit Re Z = K - w^2 A over the runs")
     a = p.parse_args()
     {"wave-tank": wave_tank, "decay": decay, "zhao": zhao, "forced": forced}[a.what](a)
 
