@@ -243,7 +243,8 @@ def forced(a):
         phasor = lambda x: 2 * np.trapz(x[sel] * np.exp(-1j * w * t[sel]), t[sel]) / (t1 - t0)
         Z = -phasor(m) / phasor(th)
         print(f"{run}: T = {T:g} s, theta_a = {abs(phasor(th)):.4f} rad, window [{t0:.2f}, {t1:.2f}] s: "
-              f"B_eq = {Z.imag / w:.5g} N.m.s/rad, Re Z = {Z.real:.5g} N.m/rad")
+              f"B_eq = {Z.imag / w:.5g} N.m.s/rad, Re Z = {Z.real:.5g} N.m/rad, mean moment "
+              f"{np.mean(m[sel]):.5g} N.m")
         rows.append((w, Z.real))
     if a.fit_stiffness:
         # Re Z = K − ω² A over the runs: the restoring stiffness the particle body shows (with
