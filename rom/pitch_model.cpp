@@ -43,8 +43,9 @@ PitchModel::PitchModel(const Device& device, const Fidelity& fidelity, Excitatio
 }
 
 double PitchModel::still_water_moment(double theta) const {
-  return still_water_moment_.contains(theta) ? still_water_moment_(theta)
-                                             : hydrostatics_.moment(theta, 0.0);
+  const double geometric = still_water_moment_.contains(theta) ? still_water_moment_(theta)
+                                                               : hydrostatics_.moment(theta, 0.0);
+  return geometric - device_.hydro.added_stiffness * (theta - theta_eq_);
 }
 
 std::vector<double> PitchModel::initial_state() const {
@@ -57,9 +58,7 @@ Moments PitchModel::moments(double t, const double* y) const {
   const double theta = y[0], w = y[1];
   Moments m;
   m.hydrostatic =
-      fidelity_.nonlinear_hydrostatics
-          ? still_water_moment(theta) - device_.hydro.added_stiffness * (theta - theta_eq_)
-          : -K_ * (theta - theta_eq_);
+      fidelity_.nonlinear_hydrostatics ? still_water_moment(theta) : -K_ * (theta - theta_eq_);
   m.excitation = excitation_.moment(t);
   if (fidelity_.nonlinear_froude_krylov) {
     const double eta = excitation_.elevation(t);

@@ -1,8 +1,7 @@
 #pragma once
 // The pitch equation of the float about its hinge (DESIGN.md, ROM):
-// (I_axis + I_added) θ'' = M_hs − ΔK (θ−θ_eq) + M_exc [+ M_fk] − M_rad − B_q θ'|θ'| − C r² θ' −
-// K_pto (θ−θ_eq)
-//                          [+ M_end-stop]
+// (I_axis + I_added) θ'' = M_hs − ΔK (θ−θ_eq) + M_exc [+ M_fk] − M_rad − B_q θ'|θ'|
+//                          − C r² θ' − K_pto (θ−θ_eq) [+ M_end-stop]
 // Only the terms the fidelity level asks for are evaluated. The state is
 // [θ, θ', radiation states..., then accumulators]: the work of the excitation, the PTO, the
 // radiation and the viscous damping, and the first Fourier coefficients of θ − θ_eq at the
@@ -56,7 +55,7 @@ class PitchModel : public OdeSystem {
   std::size_t accumulator(Accumulator a) const { return dynamic_states_ + a; }
 
   double theta_eq() const { return theta_eq_; }
-  double still_water_moment(double theta) const;       // tabulated M_hs(θ, 0)
+  double still_water_moment(double theta) const;  // M_hs(θ, 0) − ΔK (θ − θ_eq), tabulated
   double hydrostatic_stiffness() const { return K_; }  // at θ_eq, the added stiffness ΔK included
   double total_inertia() const { return inertia_; }
   const Fidelity& fidelity() const { return fidelity_; }
