@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <unordered_map>
 
 namespace wec::geometry {
 
@@ -84,6 +85,64 @@ std::vector<Eigen::Vector3d> fill_fluid(const Shape& region, const std::vector<S
       if (s->sdf(p) < clearance) return;
     out.push_back(p);
   });
+  return out;
+}
+
+std::vector<Eigen::Vector3d> fill_surface_layers(const Shape& shape, int dim, double dp,
+                                                 int layers) {
+  if (!(dp > 0.0) || layers < 1)
+    throw ShapeError("fill_surface_layers: dp and the layer count must be positive");
+  const double fine = dp / 5.0, min_gap = 0.9 * dp, eps = 1e-4 * dp;
+  Lattice l = Lattice::centred(dim, fine);
+  auto gradient = [&](const Eigen::Vector3d& p) {
+    Eigen::Vector3d g = Eigen::Vector3d::Zero();
+    for (int a = 0; a < 3; ++a) {
+      if (dim == 2 && a == 1) continue;
+      Eigen::Vector3d d = Eigen::Vector3d::Zero();
+      d[a] = eps;
+      g[a] = (shape.sdf(p + d) - shape.sdf(p - d)) / (2 * eps);
+    }
+    const double n = g.norm();
+    return n > 0.0 ? Eigen::Vector3d(g / n) : g;
+  };
+  std::vector<Eigen::Vector3d> out;
+  for (int k = 0; k < layers; ++k) {
+    const double level = -(k + 0.5) * dp;
+    // candidates within one fine cell of the level set, moved onto it (a few Newton steps)
+    std::vector<Eigen::Vector3d> on;
+    for_each_point(l, shape.bounds(), [&](const Eigen::Vector3d& p) {
+      if (std::abs(shape.sdf(p) - level) >= fine) return;
+      Eigen::Vector3d q = p;
+      for (int it = 0; it < 4; ++it) q -= (shape.sdf(q) - level) * gradient(q);
+      if (std::abs(shape.sdf(q) - level) < 1e-3 * dp) on.push_back(q);
+    });
+    if (on.empty()) break;
+    // greedy thinning through a hash of min_gap cells: keep a point unless one kept is nearer
+    const Eigen::Vector3d lo = shape.bounds().lo;
+    auto cell = [&](const Eigen::Vector3d& q, int a) {
+      return a == 1 && dim == 2 ? 0L : static_cast<long>(std::floor((q[a] - lo[a]) / min_gap));
+    };
+    auto key = [](long x, long y, long z) { return (x * 1000003L + y) * 1000033L + z; };
+    std::unordered_map<long, std::vector<std::size_t>> table;
+    std::vector<Eigen::Vector3d> kept;
+    const long span_y = dim == 3 ? 1 : 0;
+    for (const auto& q : on) {
+      const long cx = cell(q, 0), cy = cell(q, 1), cz = cell(q, 2);
+      bool near = false;
+      for (long x = cx - 1; x <= cx + 1 && !near; ++x)
+        for (long y = cy - span_y; y <= cy + span_y && !near; ++y)
+          for (long z = cz - 1; z <= cz + 1 && !near; ++z) {
+            const auto it = table.find(key(x, y, z));
+            if (it == table.end()) continue;
+            for (std::size_t i : it->second)
+              if ((kept[i] - q).norm() < min_gap) near = true;
+          }
+      if (near) continue;
+      table[key(cx, cy, cz)].push_back(kept.size());
+      kept.push_back(q);
+    }
+    out.insert(out.end(), kept.begin(), kept.end());
+  }
   return out;
 }
 

@@ -42,6 +42,16 @@ std::vector<Eigen::Vector3d> fill_fluid(const Shape& region, const std::vector<S
 std::vector<Eigen::Vector2d> convex_polygon_layers(const std::vector<Eigen::Vector2d>& outline,
                                                    double dp, int layers);
 
+// Boundary particles on the shape's inner offset surfaces instead of the lattice: layer
+// k = 0..layers-1 is the level set sdf = -(k + 1/2) dp (as `convex_polygon_layers`), sampled at a
+// spacing of about dp (no two points closer than 0.9 dp). A curved hull on the lattice is a few
+// protruding corners at coarse dp (the 3D float at dp = R/2.5 is a dozen particles); these
+// layers keep its shape. Points: candidates of a dp/5 lattice near each level set, moved onto it
+// along the sdf gradient, then kept greedily in lattice order. Deterministic; dim 2 samples the
+// (x, z) plane at y = 0. Stops early when a level set is empty (the body is thinner).
+std::vector<Eigen::Vector3d> fill_surface_layers(const Shape& shape, int dim, double dp,
+                                                 int layers);
+
 // Number of boundary layers a DBC wall needs so that the kernel support 2h is covered.
 int boundary_layers(double h, double dp);
 

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 #include "sph/bodies/motion_builder.hpp"
 #include "sph/geometry/fill.hpp"
 #include "sph/scene/scene_context.hpp"
@@ -70,23 +72,37 @@ std::optional<BodyParticles> build_shape_particles(const std::string& shape, con
   // and cuts the fluid around that, so the fluid meets the true hull
   const double inset_dp = body.number("surface_inset_dp", 0.0, Range::closed(0.0, 2.0));
   solid = geometry::inset(solid, inset_dp * ctx.dp);
-  // a hinged body released from theta0 is generated in that pose (the fluid is cut around it)
+  // A hinged body released from theta0 starts in that pose (the fluid is cut around it), with
+  // the particles of its theta = 0 pose turned rigidly: a body is one particle set whatever pose
+  // a run starts it in. Filled in the turned pose, the 3D float at dp 0.2 m had 36 / 54 / 50
+  // lattice particles at theta0 = 0 / 0.1 / 0.2 rad, and its rest angle moved with them
+  // (docs/CALIBRATION.md).
+  Eigen::Matrix3d turn = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d pivot = Eigen::Vector3d::Zero();
+  const auto upright = solid;
   if (body.string("motion", "fixed") == "hinge") {
     const Section h = body.section("hinge");
     const double theta0 = h.number("theta0", 0.0);
     const Eigen::Vector3d axis =
         ctx.dim == 2 ? Eigen::Vector3d(0, -1, 0)
                      : scene_vector(h, "axis", 3, Eigen::Vector3d(0, -1, 0)).normalized();
-    if (theta0 != 0.0)
-      solid = geometry::rotated_about(solid, scene_vector(h, "point", ctx.dim), axis, theta0);
+    if (theta0 != 0.0) {
+      pivot = scene_vector(h, "point", ctx.dim);
+      turn = Eigen::AngleAxisd(theta0, axis).toRotationMatrix();
+      solid = geometry::rotated_about(solid, pivot, axis, theta0);
+    }
   }
   const geometry::Lattice lattice = geometry::Lattice::centred(ctx.dim, ctx.dp);
   const long long layers =
       body.integer("layers", geometry::boundary_layers(ctx.h, ctx.dp), Range::closed(1, 100));
   std::vector<Eigen::Vector3d> points;
   const std::string placement = body.string("particles", "lattice");
-  if (placement == "lattice") {
-    points = geometry::fill_shell(*solid, lattice, static_cast<double>(layers) * ctx.dp);
+  if (placement == "lattice" || placement == "surface") {
+    points =
+        placement == "lattice"
+            ? geometry::fill_shell(*upright, lattice, static_cast<double>(layers) * ctx.dp)
+            : geometry::fill_surface_layers(*upright, ctx.dim, ctx.dp, static_cast<int>(layers));
+    for (auto& q : points) q = turn * (q - pivot) + pivot;
   } else if (placement == "sides") {
     // layers parallel to the sides of a 2D polygonal section (the wedge) instead of a staircase
     if (shape != "wedge" || ctx.dim != 2)
@@ -104,7 +120,7 @@ std::optional<BodyParticles> build_shape_particles(const std::string& shape, con
       body.fail("particles", e.what());
     }
   } else {
-    body.fail("particles", "must be 'lattice' or 'sides'");
+    body.fail("particles", "must be 'lattice', 'surface' or 'sides'");
   }
   if (points.empty()) body.fail("shape", "the solid holds no particle at this dp");
   BodyParticles out;

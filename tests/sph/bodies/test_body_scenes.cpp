@@ -122,3 +122,38 @@ TEST(BodyScenes, SurfaceInsetFillsTheHullThatMuchSmallerAndTheFluidMeetsTheHull)
   EXPECT_LT(n_inset, n_plain);
   EXPECT_GT(inset.simulation->fluid_count(), plain.simulation->fluid_count());
 }
+
+TEST(BodyScenes, AHingedBodyIsOneParticleSetWhateverPoseItStartsIn) {
+  // theta0 = 0.1 rad: the particles are those of theta0 = 0 turned about the hinge (-y axis),
+  // not a lattice filled in the turned pose (which holds a different number of particles)
+  auto build = [](double theta0) {
+    auto d = wec::input::Dictionary::from_string(
+        st::read_text(st::case_file("wavestar_still_2d.toml")), "wavestar_still_2d.toml");
+    d->set("domain.dp=0.1");
+    d->set("bodies.float.hinge.theta0=" + std::to_string(theta0));
+    return build_scene(*d);
+  };
+  auto body_points = [](const Scene& s) {
+    const Particles& p = s.simulation->particles();
+    std::vector<Eigen::Vector2d> out;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.body[i] >= 0 && p.kind[i] == static_cast<int>(ParticleKind::body))
+        out.emplace_back(p.position[i * 2], p.position[i * 2 + 1]);
+    return out;
+  };
+  const double theta0 = 0.1;
+  const auto upright = body_points(build(0.0)), turned = body_points(build(theta0));
+  ASSERT_GT(upright.size(), 50u);
+  ASSERT_EQ(turned.size(), upright.size());
+  // counter-clockwise in (x, z) about the hinge point
+  const Eigen::Vector2d pivot(3.402, 1.694);
+  const Eigen::Rotation2Dd r(theta0);
+  double worst = 0.0;  // every turned upright particle has a particle of the turned scene there
+  for (const auto& q : upright) {
+    const Eigen::Vector2d e = r * (q - pivot) + pivot;
+    double nearest = 1e9;
+    for (const auto& t : turned) nearest = std::min(nearest, (t - e).norm());
+    worst = std::max(worst, nearest);
+  }
+  EXPECT_LT(worst, 1e-9);
+}

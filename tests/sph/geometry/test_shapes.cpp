@@ -196,3 +196,45 @@ TEST(Shapes, InsetMovesTheSurfaceInwards) {
   EXPECT_EQ(inset(s, 0.0), s);
   EXPECT_THROW(inset(s, -0.1), ShapeError);
 }
+
+TEST(Shapes, SurfaceLayersFollowTheHullAtAboutDpSpacing) {
+  // a sphere of radius 5 dp: layer k on the sphere of radius R - (k + 1/2) dp, points about dp
+  // apart (never nearer than 0.9 dp), as many as the layer's area over dp^2, the same count
+  // whatever the sphere's position against the fine lattice
+  const double dp = 0.1, R = 0.5;
+  const Vector3d c(0.013, -0.027, 0.041);
+  const auto pts = fill_surface_layers(*sphere(c, R), 3, dp, 3);
+  std::vector<std::vector<Vector3d>> layer(3);
+  for (const auto& p : pts) {
+    const double depth = R - (p - c).norm();
+    const int k = static_cast<int>(std::lround(depth / dp - 0.5));
+    ASSERT_GE(k, 0);
+    ASSERT_LT(k, 3);
+    EXPECT_NEAR(depth, (k + 0.5) * dp, 1e-3 * dp);
+    layer[static_cast<std::size_t>(k)].push_back(p);
+  }
+  for (int k = 0; k < 3; ++k) {
+    const auto& L = layer[static_cast<std::size_t>(k)];
+    const double r = R - (k + 0.5) * dp;
+    const double per_area = static_cast<double>(L.size()) * dp * dp / (4 * M_PI * r * r);
+    EXPECT_GT(per_area, 0.8) << "layer " << k << ": " << L.size() << " points";
+    EXPECT_LT(per_area, 1.25) << "layer " << k << ": " << L.size() << " points";
+    double mean_nearest = 0.0;
+    for (std::size_t i = 0; i < L.size(); ++i) {
+      double nearest = 1e9;
+      for (std::size_t j = 0; j < L.size(); ++j)
+        if (j != i) nearest = std::min(nearest, (L[i] - L[j]).norm());
+      EXPECT_GE(nearest, 0.9 * dp - 1e-12);
+      mean_nearest += nearest / static_cast<double>(L.size());
+    }
+    EXPECT_LT(mean_nearest, 1.15 * dp) << "layer " << k;
+  }
+  const auto moved =
+      fill_surface_layers(*sphere(c + Vector3d(0.0071, 0.0033, -0.0052), R), 3, dp, 3);
+  EXPECT_NEAR(static_cast<double>(moved.size()) / static_cast<double>(pts.size()), 1.0, 0.05);
+  // 2D: a circle's layers hold about their circumference over dp
+  const auto ring = fill_surface_layers(*sphere(Vector3d(0.02, 0.0, -0.01), R), 2, dp, 1);
+  for (const auto& p : ring) EXPECT_DOUBLE_EQ(p.y(), 0.0);
+  EXPECT_NEAR(static_cast<double>(ring.size()) * dp / (2 * M_PI * (R - 0.5 * dp)), 1.0, 0.12);
+  EXPECT_THROW(fill_surface_layers(*sphere(c, R), 3, 0.0, 1), ShapeError);
+}
