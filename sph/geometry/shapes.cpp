@@ -310,10 +310,13 @@ ShapePtr float_body(const FloatBody& f) {
   require(f.cylinder_height > 0.0, "float: cylinder height must be positive");
   require(f.arm_radius >= 0.0, "float: arm radius must not be negative");
   const Eigen::Vector3d top = f.sphere_centre + Eigen::Vector3d(0, 0, f.cylinder_height);
-  // lower hemisphere: the sphere below the horizontal plane through its centre
-  auto hemisphere = intersect(
-      {sphere(f.sphere_centre, f.radius), half_space(f.sphere_centre, Eigen::Vector3d::UnitZ())});
-  std::vector<ShapePtr> parts{hemisphere, cylinder(f.sphere_centre, top, f.radius)};
+  // Lower hemisphere + cylinder, as the sphere cut at the top plane + the cylinder: the parts
+  // overlap, so the union's sdf stays negative across the plane through the sphere centre. A
+  // hemisphere meeting the cylinder there made that plane an inner surface (sdf 0): the lattice
+  // points on it were left out, and an inset hull split in two at the waterline.
+  auto capped_sphere =
+      intersect({sphere(f.sphere_centre, f.radius), half_space(top, Eigen::Vector3d::UnitZ())});
+  std::vector<ShapePtr> parts{capped_sphere, cylinder(f.sphere_centre, top, f.radius)};
   if (f.arm_radius > 0.0) {
     require((top - f.hinge).norm() > f.arm_radius, "float: hinge lies on the float top");
     parts.push_back(cylinder(f.hinge, top, f.arm_radius));

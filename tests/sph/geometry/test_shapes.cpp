@@ -86,6 +86,15 @@ TEST(Shapes, FloatVolumeAndSection) {
   EXPECT_NEAR(body->sdf(Vector3d(5.0, 0, -0.5)), 0.1, 1e-12);
   EXPECT_NEAR(body->sdf(Vector3d(5.0, 0, 0.42)), 0.1, 1e-12);
   EXPECT_LT(body->sdf(Vector3d(5.0, 0, 0.3)), 0.0);
+  // no inner surface where the hemisphere meets the cylinder: the centre lies 0.22 m (the top)
+  // deep, and the sdf along the axis is the distance to the bottom or the top
+  EXPECT_NEAR(body->sdf(f.sphere_centre), -f.cylinder_height, 1e-12);
+  for (double z = -0.39; z < 0.32; z += 0.01) {
+    const Vector3d p(f.sphere_centre.x(), 0.0, z);
+    const double depth =
+        std::min(z - (f.sphere_centre.z() - f.radius), f.sphere_centre.z() + f.cylinder_height - z);
+    EXPECT_NEAR(body->sdf(p), -depth, 1e-12) << "z = " << z;
+  }
   // with the arm, the hinge end of the arm is solid
   f.arm_radius = 0.04;
   auto with_arm = float_body(f);
