@@ -74,6 +74,19 @@ RunRecord read_run_record(const std::string& path) {
           std::pair{"end_time", &r.end_time}, std::pair{"target_end_time", &r.target_end_time}})
       if (H5Aexists(root, name) > 0) *value = h5::read_double_attribute(root, name, r.file);
     if (std::isnan(r.target_end_time)) r.target_end_time = scene_end(r.scene);
+    if (h5::exists(root, "snapshots")) {
+      h5::Handle snaps = h5::open_group(file, "snapshots", r.file);
+      if (h5::exists(snaps, "000000")) {
+        h5::Handle first = h5::open_group(snaps, "000000", r.file);
+        if (h5::exists(first, "kind")) {
+          h5::Handle kind = h5::check(H5Dopen2(first, "kind", H5P_DEFAULT), r.file + ": kind");
+          h5::Handle space = h5::check(H5Dget_space(kind), r.file + ": kind");
+          hsize_t n = 0;
+          if (H5Sget_simple_extent_ndims(space) == 1) H5Sget_simple_extent_dims(space, &n, nullptr);
+          r.initial_particles = static_cast<std::size_t>(n);
+        }
+      }
+    }
     h5::Handle series = h5::open_group(file, "series", r.file);
     r.time = h5::read_doubles(series, "time", r.file);
     for (const auto& name : h5::children(series, r.file)) {

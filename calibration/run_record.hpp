@@ -19,6 +19,9 @@ struct RunRecord {
   double wall_seconds = std::nan(""), threads = std::nan(""),
          particle_steps_per_second = std::nan(""), end_time = std::nan(""),
          target_end_time = std::nan("");
+  // particles of the first snapshot (/snapshots/000000), 0 when the run wrote no snapshot: a
+  // check that today's code builds the scene into the same particles
+  std::size_t initial_particles = 0;
   std::vector<double> time;                           // /series/time, s
   std::map<std::string, std::vector<double>> series;  // every other /series dataset
   std::map<std::string, std::string> units;           // their `units` attributes

@@ -16,6 +16,7 @@
 
 #include "calibration/calibration_error.hpp"
 #include "calibration/scene_edit.hpp"
+#include "sph/scene/scene.hpp"
 
 namespace wec::calibration {
 
@@ -42,6 +43,24 @@ std::string mismatch(const RunRecord& rec, const std::string& scene_file,
   if (dp > 0 && std::abs(rec.dp - dp) > 1e-9 * dp)
     return fmt::format("its particle spacing is dp = {} m, the plan asks for {} m", rec.dp, dp);
   return {};
+}
+
+// The scene's text and code version can match while the code builds the scene into other
+// particles (a changed generator: a finished run would be reused for a body it no longer
+// builds). Only runs with a first snapshot carry the count.
+std::string particle_mismatch(const RunRecord& rec, const std::string& scene_file) {
+  if (rec.initial_particles == 0) return "";
+  std::size_t built = 0;
+  try {
+    built = sph::load_scene(scene_file).simulation->particles().size();
+  } catch (const std::exception& e) {
+    return fmt::format("its scene no longer builds: {}", e.what());
+  }
+  if (built == rec.initial_particles) return "";
+  return fmt::format(
+      "it starts with {} particles where this code builds its scene into {} (the particle "
+      "generation changed since)",
+      rec.initial_particles, built);
 }
 
 }  // namespace
@@ -71,7 +90,8 @@ RunRecord obtain_run(const std::string& label, const std::string& scene_file,
   bool resume = false;
   if (fs::exists(h5)) {
     RunRecord rec = read_run_record(h5);
-    const std::string why = mismatch(rec, scene_file, scene_text, dp, same_commit, code_version);
+    std::string why = mismatch(rec, scene_file, scene_text, dp, same_commit, code_version);
+    if (why.empty()) why = particle_mismatch(rec, scene_file);
     if (!why.empty())
       throw CalibrationError(fmt::format(
           "run {}: {} cannot be reused: {}; remove that folder to rerun it, or point the runs "

@@ -13,6 +13,9 @@
 
 #include "calibration/calibration_error.hpp"
 #include "calibration/run_record.hpp"
+#include "calibration/run_store.hpp"
+#include "sph/io/run_writer.hpp"
+#include "sph/scene/scene.hpp"
 #include "tests/calibration/synthetic_noise.hpp"
 #include "tests/calibration/synthetic_plan.hpp"
 #include "tests/sph/io/temp_dir.hpp"
@@ -488,4 +491,42 @@ TEST(CalibrationPlan, TooFewRunsNeedAllowIncomplete) {
   EXPECT_NE(few.find("allow_incomplete"), std::string::npos) << few;
   EXPECT_NO_THROW(
       read_calibration_plan(dir.file("plan.toml"), {"calibration.allow_incomplete=true"}));
+}
+
+// A finished run whose scene text and version match is not reused when today's code builds
+// that scene into a different number of particles (a changed particle generator).
+TEST(Calibrate, ARunOfASceneTheCodeNowBuildsDifferentlyIsNotReused) {
+  TempDir dir("calibrate_particles");
+  const std::string scene = dir.file("still.toml");
+  const std::string text =
+      "[domain]\ndim = 2\ndp = 0.05\n[tank]\nlower = [0.0, 0.0]\nupper = [0.6, 0.45]\n"
+      "[fluid]\n[[fluid.blocks]]\nlower = [0.0, 0.0]\nupper = [0.6, 0.3]\n[time]\nend = 0.1\n";
+  synthetic::write_file(scene, text);
+  const std::size_t built = wec::sph::load_scene(scene).simulation->particles().size();
+  ASSERT_GT(built, 50u);
+  auto write_run = [&](const std::string& name, std::size_t n) {
+    auto w = wec::sph::io::RunWriter::create(
+        dir.file(name), {text, "0.1.0 (x)", 2, 0.05, 0.1, 20, 1000}, {{"p", "Pa"}});
+    const std::vector<double> row{0.0};
+    w.append(0.0, row);
+    w.append(0.1, row);
+    const std::vector<double> xy(2 * n, 0.0), one(n, 1000.0);
+    const std::vector<int> kind(n, 0);
+    w.write_snapshot({0.0, 2, n, xy.data(), xy.data(), one.data(), one.data(), kind.data()});
+    w.set_attribute("wall_seconds", 1.0);
+    w.set_attribute("end_time", 0.1);
+    w.flush();
+  };
+  write_run("same", built);
+  write_run("other", built + 1);
+  EXPECT_EQ(read_run_record(dir.file("other")).initial_particles, built + 1);
+  std::ostringstream log;
+  bool reused = false;
+  EXPECT_NO_THROW(
+      obtain_run("same", scene, dir.file("same"), 0.05, false, {}, "0.1.0 (y)", log, &reused));
+  EXPECT_TRUE(reused);
+  const std::string why = message_of(
+      [&] { obtain_run("other", scene, dir.file("other"), 0.05, false, {}, "0.1.0 (y)", log); });
+  EXPECT_NE(why.find("particle generation changed"), std::string::npos) << why;
+  EXPECT_NE(why.find(std::to_string(built)), std::string::npos) << why;
 }

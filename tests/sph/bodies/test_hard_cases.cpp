@@ -160,7 +160,8 @@ TEST(HardCases, FloatInTheExtremeWaveStaysStableAndIsUnloaded2D) {
 // Wavestar float is held in storms): its draught at rest is ~0.08 m instead of 0.4 m, so the
 // wave's troughs leave it fully out of the water and its crests slam it back in (measured: out of
 // the water at 3.52-4.16 s and 5.74-5.88 s; at dp = 0.1 m the wave reaching the float is 0.41 m
-// high, not 0.68 m, so not every trough clears it).
+// high, not 0.68 m, so not every trough clears it: since the float is filled at theta = 0 and
+// turned to the stop, one spell of 0.48 s, then the slam).
 TEST(HardCases, FloatOnItsEndStopLeavesAndReentersTheExtremeWave2D) {
   auto d = extreme_wave_in_the_ci_tank("\n[bodies.pto]\nkind = \"none\"\nend_stops = [0.2, 1.0]\n");
   d->set("bodies.float.hinge.theta0=0.2");
@@ -170,7 +171,7 @@ TEST(HardCases, FloatOnItsEndStopLeavesAndReentersTheExtremeWave2D) {
   const auto theta = s.column("float.theta"), m = s.column("float.moment_fluid"),
              g = s.column("float.moment_gravity");
   // out of the water: no fluid moment (under 1% of the weight's); count the separate spells
-  double out_time = 0.0, th_max = -1e9, m_max = 0.0;
+  double out_time = 0.0, th_max = -1e9, m_max = 0.0, m_back = 0.0;
   int spells = 0;
   bool out_before = false;
   for (std::size_t i = 0; i < m.size(); ++i) {
@@ -180,16 +181,18 @@ TEST(HardCases, FloatOnItsEndStopLeavesAndReentersTheExtremeWave2D) {
     const bool out = std::abs(m[i]) < 0.01 * std::abs(g[i]);
     if (out) out_time += 0.01;
     if (out && !out_before) ++spells;
+    if (spells > 0 && !out) m_back = std::max(m_back, m[i]);  // after it first left
     out_before = out;
   }
   const double m_rest = m.at(50);  // t = 0.5 s, before the waves arrive
   std::printf(
       "end stop, extreme wave 2D: out of the water %.2f s in %d spells after 3 s, theta max %.3f "
-      "rad, fluid moment max %.0f N m (at rest %.0f), max |rho/rho0 - 1| away %.4f\n",
-      out_time, spells, th_max, m_max, m_rest, health.worst_density);
+      "rad, fluid moment max %.0f N m (after it first left %.0f; at rest %.0f), max |rho/rho0 - "
+      "1| away %.4f\n",
+      out_time, spells, th_max, m_max, m_back, m_rest, health.worst_density);
   EXPECT_LT(health.worst_density, 0.03);
-  EXPECT_GT(out_time, 0.3);        // it leaves the water ...
-  EXPECT_GE(spells, 2);            // ... more than once, so it also came back in
-  EXPECT_GT(m_max, 3.0 * m_rest);  // the crests slam it
-  EXPECT_GT(th_max, 0.2 + 0.005);  // and lift it off the stop
+  EXPECT_GT(out_time, 0.3);  // it leaves the water ...
+  EXPECT_GE(spells, 1);
+  EXPECT_GT(m_back, 3.0 * m_rest);  // ... and a crest slams it back in
+  EXPECT_GT(th_max, 0.2 + 0.005);   // and lift it off the stop
 }
