@@ -92,16 +92,11 @@ std::vector<Eigen::Vector3d> fill_surface_layers(const Shape& shape, int dim, do
                                                  int layers) {
   if (!(dp > 0.0) || layers < 1)
     throw ShapeError("fill_surface_layers: dp and the layer count must be positive");
-  const double fine = dp / 5.0, min_gap = 0.9 * dp, eps = 1e-4 * dp;
+  const double fine = dp / 5.0, min_gap = 0.9 * dp;
   Lattice l = Lattice::centred(dim, fine);
+  const auto sdf = [&shape](const Eigen::Vector3d& x) { return shape.sdf(x); };
   auto gradient = [&](const Eigen::Vector3d& p) {
-    Eigen::Vector3d g = Eigen::Vector3d::Zero();
-    for (int a = 0; a < 3; ++a) {
-      if (dim == 2 && a == 1) continue;
-      Eigen::Vector3d d = Eigen::Vector3d::Zero();
-      d[a] = eps;
-      g[a] = (shape.sdf(p + d) - shape.sdf(p - d)) / (2 * eps);
-    }
+    const Eigen::Vector3d g = sdf_gradient(sdf, p, dim);
     const double n = g.norm();
     return n > 0.0 ? Eigen::Vector3d(g / n) : g;
   };

@@ -10,16 +10,7 @@ namespace {
 template <class Sdf>
 Eigen::Vector3d mirror_offset(Sdf&& f, const Eigen::Vector3d& p, int dim) {
   const double s = f(p);
-  // central differences over a step far below dp and far above round-off at tank scales
-  const double e = 1e-6 * std::max(1.0, p.cwiseAbs().maxCoeff());
-  Eigen::Vector3d g = Eigen::Vector3d::Zero();
-  for (int d = 0; d < 3; ++d) {
-    if (dim == 2 && d == 1) continue;
-    Eigen::Vector3d a = p, b = p;
-    a[d] += e;
-    b[d] -= e;
-    g[d] = (f(a) - f(b)) / (2.0 * e);
-  }
+  const Eigen::Vector3d g = sdf_gradient(f, p, dim);
   // two equally near surfaces cancel: no direction to mirror along
   if (g.norm() < 0.5) return Eigen::Vector3d::Zero();
   return -2.0 * s * g.normalized();

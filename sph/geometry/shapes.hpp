@@ -5,6 +5,7 @@
 // float becomes the CylinderSection2D float (half-disc + rectangle).
 // Primitives are exact SDFs; unions, intersections and differences combine them with min/max,
 // which is exact outside a union and a lower bound of the depth inside (fine for layer filling).
+#include <algorithm>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -64,6 +65,23 @@ ShapePtr transformed(ShapePtr shape, const Eigen::Matrix3d& rotation,
 // Rotation by `angle` (right-handed) about the axis through `point` with direction `axis`.
 ShapePtr rotated_about(ShapePtr shape, const Eigen::Vector3d& point, const Eigen::Vector3d& axis,
                        double angle);
+
+// Central-difference gradient of `f` at `p` (not normalised: about unit length where the signed
+// distance is smooth, shorter on a medial axis), with a step far below any dp and far above
+// round-off at tank scales; `dim` 2 leaves the y component 0.
+template <class Sdf>
+Eigen::Vector3d sdf_gradient(Sdf&& f, const Eigen::Vector3d& p, int dim) {
+  const double e = 1e-6 * std::max(1.0, p.cwiseAbs().maxCoeff());
+  Eigen::Vector3d g = Eigen::Vector3d::Zero();
+  for (int d = 0; d < 3; ++d) {
+    if (dim == 2 && d == 1) continue;
+    Eigen::Vector3d a = p, b = p;
+    a[d] += e;
+    b[d] -= e;
+    g[d] = (f(a) - f(b)) / (2.0 * e);
+  }
+  return g;
+}
 
 // 2D wedge section (x-z plane), keel pointing down: keel at `keel`, deadrise angle `deadrise`
 // (rad, from the horizontal), breadth `breadth` between the knuckles, then vertical sides of
