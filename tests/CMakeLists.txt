@@ -26,6 +26,13 @@ function(wecsph_add_test_dir dir)
                        WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endfunction()
 wecsph_add_test_dir(sph wecsph::sph)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  add_test(NAME PairLoop.Avx2CodeStaysInItsFile
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sph/core/check_avx2_object.sh ${CMAKE_NM}
+                   "$<TARGET_OBJECTS:wecsph_sph>"
+           COMMAND_EXPAND_LISTS)
+  set_tests_properties(PairLoop.Avx2CodeStaysInItsFile PROPERTIES LABELS sph)
+endif()
 wecsph_add_test_dir(rom wecsph::rom)
 wecsph_add_test_dir(calibration wecsph::calibration)
 # Long validation runs (convergence, fine resolutions): ctest -L validation.

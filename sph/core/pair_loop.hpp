@@ -4,7 +4,9 @@
 // |h v_ij.r_ij/(r^2+eta^2)| over its neighbours for the time step. Each pair is evaluated once
 // and adds to both of its particles (equal and opposite forces: momentum is conserved to
 // round-off). The sums run over fixed blocks of particles in the cell list's order and are added
-// up in block order, so results do not depend on the number of threads.
+// up in block order, so results do not depend on the number of threads. Within a block the pair
+// terms are computed a batch of neighbours at a time by a vectorised pass (pair_block.hpp), built
+// for the baseline x86-64 and for AVX2 with the same rounding.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -54,6 +56,11 @@ struct PairScratch {
 template <int Dim>
 using PairLoopFunction = void (*)(const NeighbourList&, const PairInput&, const PairModel&,
                                   PairScratch&, PairOutput&);
+
+// Whether the pair loop's vector pass uses AVX2: when the CPU has it, unless the environment sets
+// WECSPH_PAIR_LOOP=baseline. The results are bit-identical either way (no FMA); the switch is for
+// tests and benchmarks.
+bool pair_loop_uses_avx2();
 
 // The compiled pair loop for this model combination (chosen once, when a simulation is built).
 template <int Dim>

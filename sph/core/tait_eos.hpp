@@ -61,6 +61,11 @@ class TaitRootMinusOne {
       at_minus = (*this)(-x);
       return;
     }
+    series_plus_minus(x, at_plus, at_minus);
+  }
+  // The same by the series alone, for |x| < kSeriesLimit (no branch, so a loop over pairs
+  // vectorises).
+  void series_plus_minus(double x, double& at_plus, double& at_minus) const {
     const double x2 = x * x, x4 = x2 * x2;
     const double even = (coeff_[0] + x2 * coeff_[2]) + x4 * (coeff_[4] + x2 * coeff_[6]);
     const double odd = (coeff_[1] + x2 * coeff_[3]) + x4 * (coeff_[5] + x2 * coeff_[7]);

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <random>
 
 #include "sph/core/neighbour_list.hpp"
@@ -36,7 +37,7 @@ struct Cloud {
 
 // n particles in the unit box, cell-sorted; walls in a strip, bodies scattered among the fluid.
 template <int Dim>
-Cloud<Dim> make_cloud(std::size_t n, double h, bool walls, unsigned seed) {
+Cloud<Dim> make_cloud(std::size_t n, double h, bool walls, unsigned seed, double c0 = 20.0) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<double> x(n * Dim), v(n * Dim), rho(n);
@@ -51,6 +52,7 @@ Cloud<Dim> make_cloud(std::size_t n, double h, bool walls, unsigned seed) {
     kind[i] = walls && x[i * Dim] > 0.85 ? kWall : (w < 0.15 ? kBody : kFluid);
   }
   Cloud<Dim> c;
+  c.eos.c0 = c0;
   c.h = h;
   c.gravity[Dim - 1] = -9.81;
   const double radius = 2.0 * h * 1.05;  // support plus a skin
@@ -222,6 +224,48 @@ TEST(PairLoop, EqualsTheBruteForceGather2D) {
 }
 TEST(PairLoop, EqualsTheBruteForceGather3D) {
   check_against_brute_force<3>(9000, 0.04);
+}
+
+// With a low sound speed the hydrostatic term of Fourtakas' diffusion leaves the inverse-Tait
+// series' range (|k . r| up to 0.6 here), so the loop takes its exact (scalar) path.
+TEST(PairLoop, FourtakasPastItsSeriesRangeEqualsTheBruteForceGather) {
+  const Cloud<3> c = make_cloud<3>(9000, 0.04, true, 17u, 3.0);
+  for (auto viscosity : {Viscosity::none, Viscosity::monaghan1992, Viscosity::lo_shao2002}) {
+    PairModel model;
+    model.diffusion = DensityDiffusion::fourtakas2019;
+    model.viscosity = viscosity;
+    SCOPED_TRACE(to_string(viscosity));
+    const Rates ref = brute_force(c, model);
+    const Rates one = run_loop(c, model, 1), two = run_loop(c, model, 2);
+    EXPECT_LT(max_diff(one.drho, ref.drho), 1e-12 * max_abs(ref.drho));
+    EXPECT_LT(max_diff(one.acc, ref.acc), 1e-12 * max_abs(ref.acc));
+    EXPECT_EQ(one.drho, two.drho);
+  }
+}
+
+// The AVX2 build of the pair terms rounds as the baseline does (no FMA): bit-identical results.
+template <int Dim>
+void check_avx2_against_baseline(double h) {
+  const Cloud<Dim> c = make_cloud<Dim>(9000, h, true, 19u + Dim);
+  for (const PairModel& model : all_models()) {
+    SCOPED_TRACE(to_string(model.diffusion) + " + " + to_string(model.viscosity));
+    ASSERT_TRUE(pair_loop_uses_avx2());
+    const Rates avx2 = run_loop(c, model, 2);
+    setenv("WECSPH_PAIR_LOOP", "baseline", 1);
+    ASSERT_FALSE(pair_loop_uses_avx2());
+    const Rates baseline = run_loop(c, model, 2);
+    unsetenv("WECSPH_PAIR_LOOP");
+    ASSERT_GT(max_abs(baseline.acc), 0.0);
+    EXPECT_EQ(avx2.drho, baseline.drho);
+    EXPECT_EQ(avx2.acc, baseline.acc);
+    EXPECT_EQ(avx2.visc, baseline.visc);
+  }
+}
+TEST(PairLoop, Avx2EqualsTheBaselineBitForBit) {
+  unsetenv("WECSPH_PAIR_LOOP");
+  if (!pair_loop_uses_avx2()) GTEST_SKIP() << "no AVX2 on this CPU or in this build";
+  check_avx2_against_baseline<2>(0.012);
+  check_avx2_against_baseline<3>(0.04);
 }
 
 // `boundaries = true`: the boundary particles' density rates take the diffusion term from their

@@ -1,0 +1,358 @@
+// The pair terms and the per-block loop of the pair loop, included by pair_block.cpp (baseline
+// x86-64) and pair_block_avx2.cpp (built with -mavx2), WECSPH_PAIR_ISA naming the namespace each
+// builds into. Everything here is in that namespace or an unnamed one, so neither file's inline
+// code can stand in for the other's at link time (the test PairLoop.Avx2CodeStaysInItsFile checks
+// that the AVX2 object defines nothing outside wec::sph::avx2).
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <type_traits>
+
+#include "sph/core/pair_block.hpp"
+#include "sph/core/particles.hpp"
+#include "sph/core/tait_eos.hpp"
+#include "sph/core/wendland_c2.hpp"
+
+#ifndef WECSPH_PAIR_ISA
+#error "define WECSPH_PAIR_ISA (the namespace) before including pair_block_impl.hpp"
+#endif
+
+namespace wec::sph::WECSPH_PAIR_ISA {
+namespace {
+
+constexpr int kFluid = static_cast<int>(ParticleKind::fluid);
+
+// What one pair evaluation knows; r = r_i - r_j, v = v_i - v_j, fac = (dW/dr)/r <= 0.
+template <int Dim>
+struct Pair {
+  double r[Dim];
+  double v[Dim];
+  double r2, fac, vr, inv_r2_eta2;
+  double rho_i, rho_j, inv_rho_i, inv_rho_j, c_i, c_j;
+};
+
+// ---- density diffusion policies (fluid-fluid pairs only): the terms for i and for j ----
+struct NoDiffusion {
+  static constexpr bool enabled = false;
+  NoDiffusion(const PairInput&, const PairModel&, double) {}
+  bool vector_safe() const { return true; }
+  template <bool, int Dim>
+  void terms(const Pair<Dim>&, double&, double&) const {}
+};
+
+struct Molteni2009 {
+  static constexpr bool enabled = true;
+  // (the pair loop drops it for a fluid particle with a wall neighbour, as DualSPHysics does)
+  double coeff, mass;
+  Molteni2009(const PairInput& in, const PairModel& m, double)
+      : coeff(2.0 * m.delta * in.h * in.c0), mass(in.mass) {}
+  bool vector_safe() const { return true; }
+  // 2 delta h c0 (rho_j - rho_i) (r_ji . grad_i W)/(r^2 + eta^2) m_j/rho_j, r_ji.grad_i W = -r2 fac
+  // (the same for j with i and j swapped: r.grad W and r^2 are symmetric)
+  template <bool, int Dim>
+  void terms(const Pair<Dim>& p, double& to_i, double& to_j) const {
+    const double common = coeff * (-p.r2 * p.fac) * p.inv_r2_eta2 * mass * (p.rho_j - p.rho_i);
+    to_i = common * p.inv_rho_j;
+    to_j = -common * p.inv_rho_i;
+  }
+};
+
+struct Fourtakas2019 {
+  static constexpr bool enabled = true;
+  double coeff, mass, rho0;
+  TaitRootMinusOne tait_root_minus_one;
+  double k[3];  // -rho0 g / B: hydrostatic (p_j - p_i)/B = k . r_ij
+  // |k . r| stays inside the inverse-Tait series' range for every listed pair, so the vector pass
+  // needs no branch to the pow fallback (true unless c0 is very low for h: kr ~ gamma g dz/c0^2)
+  bool series_covers_list = false;
+  Fourtakas2019(const PairInput& in, const PairModel& m, double list_radius)
+      : coeff(2.0 * m.delta * in.h * in.c0),
+        mass(in.mass),
+        rho0(in.rho0),
+        tait_root_minus_one(in.eos_gamma) {
+    double k2 = 0.0;
+    for (int d = 0; d < 3; ++d) {
+      k[d] = -in.rho0 * in.gravity[d] / in.eos_b;
+      k2 += k[d] * k[d];
+    }
+    series_covers_list = std::sqrt(k2) * list_radius < TaitRootMinusOne::kSeriesLimit;
+  }
+  bool vector_safe() const { return series_covers_list; }
+  template <bool SeriesOnly, int Dim>
+  void terms(const Pair<Dim>& p, double& to_i, double& to_j) const {
+    double kr = 0.0;
+    for (int d = 0; d < Dim; ++d) kr += k[d] * p.r[d];
+    // hydrostatic rho_j - rho_i from the inverse Tait EOS, and rho_i - rho_j (k . r_ji = -kr)
+    double root_ij = 0.0, root_ji = 0.0;
+    if constexpr (SeriesOnly)
+      tait_root_minus_one.series_plus_minus(kr, root_ij, root_ji);
+    else
+      tait_root_minus_one.at_plus_minus(kr, root_ij, root_ji);
+    const double common = coeff * (-p.r2 * p.fac) * p.inv_r2_eta2 * mass;
+    const double drho = p.rho_j - p.rho_i;
+    to_i = common * (drho - rho0 * root_ij) * p.inv_rho_j;
+    to_j = common * (-drho - rho0 * root_ji) * p.inv_rho_i;
+  }
+};
+
+// ---- viscosity policies: a symmetric term of the scalar multiplying -m grad W (its force on j
+// is minus that on i), and a coefficient of v_ij added to a_i (and of v_ji to a_j) ----
+struct NoViscosity {
+  static constexpr bool along_velocity = false;
+  NoViscosity(const PairInput&, const PairModel&) {}
+  template <int Dim>
+  double scalar(const Pair<Dim>&) const {
+    return 0.0;
+  }
+  template <int Dim>
+  double velocity_coeff(const Pair<Dim>&) const {
+    return 0.0;
+  }
+};
+
+struct Monaghan1992 {
+  static constexpr bool along_velocity = false;
+  double alpha, h;
+  Monaghan1992(const PairInput& in, const PairModel& m) : alpha(m.alpha), h(in.h) {}
+  template <int Dim>
+  double scalar(const Pair<Dim>& p) const {
+    const double mu = h * p.vr * p.inv_r2_eta2;
+    const double pi_ij = -alpha * 0.5 * (p.c_i + p.c_j) * mu / (0.5 * (p.rho_i + p.rho_j));
+    return p.vr < 0.0 ? pi_ij : 0.0;  // approaching pairs only
+  }
+  template <int Dim>
+  double velocity_coeff(const Pair<Dim>&) const {
+    return 0.0;
+  }
+};
+
+struct LoShao2002 {
+  static constexpr bool along_velocity = true;
+  double four_nu_m;
+  LoShao2002(const PairInput& in, const PairModel& m) : four_nu_m(4.0 * m.nu * in.mass) {}
+  template <int Dim>
+  double scalar(const Pair<Dim>&) const {
+    return 0.0;
+  }
+  template <int Dim>
+  double velocity_coeff(const Pair<Dim>& p) const {
+    return four_nu_m * p.r2 * p.fac * p.inv_r2_eta2 / (p.rho_i + p.rho_j);
+  }
+};
+
+// One particle's sums over its pairs, as a block of i accumulates them (56 bytes in 3D).
+
+// One particle i's neighbours j, a batch at a time, in structure-of-arrays form: a gather copies
+// r_ij, v_ij and j's fields in, a vectorised pass computes every pair's terms, and a scalar pass
+// adds them to i and j in list order. Each term is the same arithmetic as one pair at a time, in
+// the same order, so the results are bit-identical to that. 64 pairs (about 10 KB in 3D) stay in
+// L1.
+inline constexpr std::size_t kPairBatch = 64;
+
+template <int Dim>
+struct alignas(64) PairBatch {
+  double r[Dim][kPairBatch], v[Dim][kPairBatch];  // in: r_ij, v_ij
+  double rho_j[kPairBatch], inv_rho_j[kPairBatch], p_j[kPairBatch], c_j[kPairBatch];  // in
+  double r2[kPairBatch];  // out: |r_ij|^2 (a pair in the list's skin has r2 >= 4 h^2)
+  // out, zero for a pair in the skin: continuity, the viscous rate, diffusion to i and to j, and
+  // the force on i (minus that on j)
+  double drho[kPairBatch], visc_rate[kPairBatch], diff_i[kPairBatch], diff_j[kPairBatch];
+  double f[Dim][kPairBatch];
+};
+
+// What the terms of i's pairs share: the model constants and i's own fields.
+template <int Dim, class Diffusion, class Visc>
+struct PairTerms {
+  WendlandC2<Dim> kernel;
+  double support2, eta2, m, h;
+  const Diffusion& diffusion;
+  const Visc& viscosity;
+  double rho_i, inv_rho_i, p_i, c_i;
+
+  // The terms of pair l of the batch. SeriesOnly: the diffusion's inverse Tait root by its series
+  // alone (no branch, so a loop of these vectorises; valid where Diffusion::vector_safe()).
+  template <bool SeriesOnly>
+  __attribute__((always_inline)) inline void one(PairBatch<Dim>& b, std::size_t l) const {
+    Pair<Dim> p;
+    p.r2 = 0.0;
+    for (int d = 0; d < Dim; ++d) {
+      p.r[d] = b.r[d][l];
+      p.r2 += p.r[d] * p.r[d];
+    }
+    p.vr = 0.0;
+    for (int d = 0; d < Dim; ++d) {
+      p.v[d] = b.v[d][l];
+      p.vr += p.v[d] * p.r[d];
+    }
+    const bool in_support = p.r2 < support2;
+    p.fac = in_support ? kernel.grad_factor(std::sqrt(p.r2)) : 0.0;  // zeroes every term below
+    p.inv_r2_eta2 = 1.0 / (p.r2 + eta2);
+    p.rho_i = rho_i;
+    p.rho_j = b.rho_j[l];
+    p.inv_rho_i = inv_rho_i;
+    p.inv_rho_j = b.inv_rho_j[l];
+    p.c_i = c_i;
+    p.c_j = b.c_j[l];
+    b.r2[l] = p.r2;
+    // continuity: m v_ij . grad_i W_ij, the same for j (v_ji . grad_j W_ji)
+    b.drho[l] = m * p.vr * p.fac;
+    b.visc_rate[l] = in_support ? std::abs(h * p.vr * p.inv_r2_eta2) : 0.0;
+    double to_i = 0.0, to_j = 0.0;
+    diffusion.template terms<SeriesOnly>(p, to_i, to_j);
+    b.diff_i[l] = to_i;
+    b.diff_j[l] = to_j;
+    // momentum: -m ((p_i + p_j)/(rho_i rho_j) + Pi_ij) grad_i W_ij on i, minus that on j
+    const double scalar = (p_i + b.p_j[l]) * inv_rho_i * p.inv_rho_j + viscosity.scalar(p);
+    const double s = -m * scalar * p.fac;
+    double f[Dim];
+    for (int d = 0; d < Dim; ++d) f[d] = s * p.r[d];
+    if constexpr (Visc::along_velocity) {
+      const double sv = viscosity.velocity_coeff(p);
+      for (int d = 0; d < Dim; ++d) f[d] += sv * p.v[d];
+    }
+    for (int d = 0; d < Dim; ++d) b.f[d][l] = f[d];
+  }
+  // The terms of pairs [0, len), vectorised for the ISA this file is built for.
+  template <bool SeriesOnly>
+  void compute(PairBatch<Dim>& b, std::size_t len) const {
+#pragma omp simd
+    for (std::size_t l = 0; l < len; ++l) one<SeriesOnly>(b, l);
+  }
+};
+
+// The policy types of the models a scene names.
+template <DensityDiffusion D>
+using DiffusionOf = std::conditional_t<
+    D == DensityDiffusion::none, NoDiffusion,
+    std::conditional_t<D == DensityDiffusion::molteni2009, Molteni2009, Fourtakas2019>>;
+template <Viscosity V>
+using ViscosityOf =
+    std::conditional_t<V == Viscosity::none, NoViscosity,
+                       std::conditional_t<V == Viscosity::monaghan1992, Monaghan1992, LoShao2002>>;
+
+}  // namespace
+
+template <int Dim, DensityDiffusion D, Viscosity V>
+void pair_block(const PairBlock<Dim>& block) {
+  using Diffusion = DiffusionOf<D>;
+  using Visc = ViscosityOf<V>;
+  using Sums = PairSums<Dim>;
+  const NeighbourList& list = *block.list;
+  const PairInput& in = *block.in;
+  const PairModel& model = *block.model;
+  const WendlandC2<Dim> kernel(in.h);
+  const double support2 = kernel.support2();
+  const double eta2 = 0.01 * in.h * in.h;
+  const double m = in.mass;
+  const Diffusion diffusion(in, model, list.radius);
+  const Visc viscosity(in, model);
+  const bool series_only = diffusion.vector_safe();
+  const bool diffuse_boundaries = model.diffuse_boundaries;
+  const std::uint32_t* index = list.index.data();
+  const std::size_t lo = block.lo, hi = block.hi;
+  Sums* sums = block.sums;
+  PairBatch<Dim> batch;
+
+  for (std::size_t i = lo; i < hi; ++i) {
+    const int kind_i = in.kind[i];
+    const bool fluid_i = kind_i == kFluid;
+    const double* xi = in.position + i * Dim;
+    const double* vi = in.velocity + i * Dim;
+    const PairTerms<Dim, Diffusion, Visc> terms{kernel,
+                                                support2,
+                                                eta2,
+                                                m,
+                                                in.h,
+                                                diffusion,
+                                                viscosity,
+                                                in.density[i],
+                                                in.inv_density[i],
+                                                in.pressure[i],
+                                                in.sound_speed[i]};
+    double drho = 0.0, diff = 0.0, vmax = 0.0;
+    double acc[Dim] = {};
+    bool near_wall = false;
+
+    // the particles j > i within the support plus a skin, boundary-boundary pairs excluded,
+    // in cell order (a fixed order)
+    for (std::size_t k0 = list.begin[i], k_end = list.begin[i + 1]; k0 < k_end; k0 += kPairBatch) {
+      const std::size_t len = std::min(kPairBatch, k_end - k0);
+      const std::uint32_t* js = index + k0;
+      for (std::size_t l = 0; l < len; ++l) {
+        const std::size_t j = js[l];
+        for (int d = 0; d < Dim; ++d) {
+          batch.r[d][l] = xi[d] - in.position[j * Dim + d];
+          batch.v[d][l] = vi[d] - in.velocity[j * Dim + d];
+        }
+        batch.rho_j[l] = in.density[j];
+        batch.inv_rho_j[l] = in.inv_density[j];
+        batch.p_j[l] = in.pressure[j];
+        batch.c_j[l] = in.sound_speed[j];
+      }
+      if (series_only)
+        terms.template compute<true>(batch, len);
+      else
+        terms.template compute<false>(batch, len);
+      // A pair in the skin adds zeros (a sum starting at +0 is unchanged by adding +-0), so
+      // only the wall flags test the support. The force is added to every particle: the
+      // reduction keeps it only for fluid and body particles.
+      for (std::size_t l = 0; l < len; ++l) {
+        const std::size_t j = js[l];
+        Sums& sj = sums[j - lo];
+        drho += batch.drho[l];
+        sj.drho += batch.drho[l];
+        vmax = std::max(vmax, batch.visc_rate[l]);
+        sj.vmax = std::max(sj.vmax, batch.visc_rate[l]);
+        if constexpr (Diffusion::enabled) {
+          const bool fluid_j = in.kind[j] == kFluid;
+          if (fluid_i && fluid_j) {
+            diff += batch.diff_i[l];
+            sj.diff += batch.diff_j[l];
+          } else if (batch.r2[l] < support2) {
+            if (fluid_i)
+              near_wall = true;
+            else
+              sj.near_wall = 1.0;      // j is the fluid one
+            if (diffuse_boundaries) {  // only the boundary end takes its term
+              if (fluid_i)
+                sj.diff += batch.diff_j[l];
+              else
+                diff += batch.diff_i[l];
+            }
+          }
+        }
+        for (int d = 0; d < Dim; ++d) {
+          acc[d] += batch.f[d][l];
+          sj.acc[d] -= batch.f[d][l];
+        }
+      }
+    }
+
+    Sums& si = sums[i - lo];
+    si.drho += drho;
+    si.diff += diff;
+    si.vmax = std::max(si.vmax, vmax);
+    for (int d = 0; d < Dim; ++d) si.acc[d] += acc[d];
+    if (near_wall) si.near_wall = 1.0;
+  }
+}
+
+#define WECSPH_PAIR_BLOCK(Dim, D, V) \
+  template void pair_block<Dim, DensityDiffusion::D, Viscosity::V>(const PairBlock<Dim>&);
+#define WECSPH_PAIR_BLOCKS(Dim)                       \
+  WECSPH_PAIR_BLOCK(Dim, none, none)                  \
+  WECSPH_PAIR_BLOCK(Dim, none, monaghan1992)          \
+  WECSPH_PAIR_BLOCK(Dim, none, lo_shao2002)           \
+  WECSPH_PAIR_BLOCK(Dim, molteni2009, none)           \
+  WECSPH_PAIR_BLOCK(Dim, molteni2009, monaghan1992)   \
+  WECSPH_PAIR_BLOCK(Dim, molteni2009, lo_shao2002)    \
+  WECSPH_PAIR_BLOCK(Dim, fourtakas2019, none)         \
+  WECSPH_PAIR_BLOCK(Dim, fourtakas2019, monaghan1992) \
+  WECSPH_PAIR_BLOCK(Dim, fourtakas2019, lo_shao2002)
+WECSPH_PAIR_BLOCKS(2)
+WECSPH_PAIR_BLOCKS(3)
+#undef WECSPH_PAIR_BLOCKS
+#undef WECSPH_PAIR_BLOCK
+
+}  // namespace wec::sph::WECSPH_PAIR_ISA
