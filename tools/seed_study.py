@@ -5,7 +5,8 @@ Usage: /usr/bin/python3 tools/seed_study.py [--device FILE] [--wec build/tools/w
            [--table pc|pt|scale|all] [--out docs/RESULTS_tables.md]
 Every table comes from `wec sweep` runs made by this script (their command lines are printed in
 the output above each table). Waves past Miche's breaking limit H/L > 0.142 tanh(kh) are run with
---allow-breaking but FLAGGED and left out of the peaks and fits.
+--allow-breaking but FLAGGED and left out of the peaks and fits; so are periods outside the device
+file's ω table (`wec sweep` gives no result there).
 """
 import argparse
 import csv
@@ -71,12 +72,15 @@ def table_pt(wec, device, tmp, depth):
                 r = rows[i]
                 if brk:
                     cells += ["BREAKING", "–"]
+                elif not math.isfinite(float(r["P"])):
+                    cells += ["OUTSIDE the ω table", "–"]
                 else:
                     cells += [f"{float(r['P']):.4g}", f"{float(r['cwr_deep']):.3f}"]
             s.append(f"| {T:g} | " + " | ".join(cells) + " |")
         s += ["", "Commands: " + "; ".join(f"`{c}`" for c in cmds), ""]
         for ci, c in enumerate((1, 2, 6)):
-            ok = [(Ts[i], float(r["P"])) for i, r in enumerate(cols[ci]) if not breaking(H, Ts[i], depth)]
+            ok = [(Ts[i], float(r["P"])) for i, r in enumerate(cols[ci])
+                  if not breaking(H, Ts[i], depth) and math.isfinite(float(r["P"]))]
             if ok:
                 T_pk, P_pk = max(ok, key=lambda x: x[1])
                 s.append(f"- H = {H}, C = {c}e4: power peak at T = {T_pk:g} s ({P_pk:.4g} W)")
