@@ -114,6 +114,9 @@ def table_scale(wec, device, tmp, depth):
                 valid.append(T)
             if not brk and not nan and (best is None or float(r["P"]) > best[2]):
                 best = (T, float(r["C"]), float(r["P"]))
+        if best is None:  # every period breaking or outside the device's ω table
+            s.append(f"| {D} | – | – | – | – | NO VALID PERIOD at this scale: left out of the fits |")
+            continue
         edge = best[0] in (valid[0], valid[-1])
         opt.append((D, *best, edge))
     s += ["", "Commands: `" + cmds[0] + "` and the same for every (D, T) above.", "",
@@ -130,10 +133,14 @@ def table_scale(wec, device, tmp, depth):
         b = sum((x - mx) * (y - my) for x, y in zip(xs, ly)) / sum((x - mx) ** 2 for x in xs)
         return math.exp(my - b * mx), b
 
+    if len(opt) < 2:
+        s += ["", f"No power-law fit: valid optima at {len(opt)} scale(s) only."]
+        return "\n".join(s)
     aP, bP = fit([o[3] for o in opt])
     aT, bT = fit([o[1] for o in opt])
     aC, bC = fit([o[2] for o in opt])
-    s += ["", "Power-law fits (least squares in log-log over D = 1, 5, 10; T_o on the grid above):", "",
+    scales = ", ".join(str(o[0]) for o in opt)
+    s += ["", f"Power-law fits (least squares in log-log over D = {scales}; T_o on the grid above):", "",
           "| quantity | fit | paper |", "|---|---|---|",
           f"| P_o | {aP:.3g} D^{bP:.2f} | 1.58e3 D^2.4 |",
           f"| T_o | {aT:.3g} D^{bT:.2f} | 2.51 D^0.7 |",
