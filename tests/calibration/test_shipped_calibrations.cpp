@@ -1,0 +1,59 @@
+// The shipped SPH calibrations are what their shipped plans make: each device file's provenance
+// holds the plan it was made from, word for word, and names every run of that plan; its table
+// has a row per forced/fixed period of the plan. (Regenerating them takes the plan's SPH runs:
+// minutes in 2D, hours in 3D, so CI checks the link instead; the 2D one is also remade end to end
+// by EndToEnd2D.)
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "calibration/calibration_plan.hpp"
+#include "rom/device_file.hpp"
+
+namespace {
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void check_shipped(const std::string& plan_name, const std::string& device_name) {
+  const std::string dir = std::string(WECSPH_SOURCE_DIR) + "/cases/";
+  SCOPED_TRACE(device_name);
+  const wec::rom::Device device = wec::rom::read_device_file(dir + device_name);
+  const wec::calibration::CalibrationPlan plan =
+      wec::calibration::read_calibration_plan(dir + plan_name);
+  ASSERT_TRUE(device.provenance.count("calibration_plan"));
+  EXPECT_EQ(device.provenance.at("calibration_plan"), read(dir + plan_name))
+      << device_name << " was not made from the shipped " << plan_name
+      << ": rerun `wec calibrate cases/" << plan_name << "`";
+  const std::string& runs = device.provenance.at("runs");
+  std::set<double> periods;
+  for (const auto& run : plan.runs) {
+    EXPECT_NE(runs.find(run.name + " ("), std::string::npos) << run.name;
+    if (run.kind == wec::calibration::RunKind::fixed) periods.insert(run.period);
+  }
+  ASSERT_EQ(device.hydro.omega.size(), periods.size());
+  for (double w : device.hydro.omega) {
+    const double T = 2.0 * M_PI / w;
+    bool found = false;
+    for (double p : periods) found = found || std::abs(p - T) < 1e-6 * p;
+    EXPECT_TRUE(found) << "table row at T = " << T << " s is not a fixed-float period of the plan";
+  }
+}
+
+}  // namespace
+
+TEST(ShippedCalibrations, TwoDCoarseFileComesFromItsPlan) {
+  check_shipped("wavestar_2d_coarse.plan.toml", "wavestar_2d_coarse.sph.toml");
+}
+
+TEST(ShippedCalibrations, OneToTenThreeDFileComesFromItsPlan) {
+  check_shipped("wavestar_1to10.plan.toml", "wavestar_1to10.sph.toml");
+}
