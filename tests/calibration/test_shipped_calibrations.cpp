@@ -6,22 +6,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <string>
 
 #include "calibration/calibration_plan.hpp"
 #include "rom/device_file.hpp"
+#include "tests/calibration/cli_helpers.hpp"
 
 namespace {
-
-std::string read(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 void check_shipped(const std::string& plan_name, const std::string& device_name) {
   const std::string dir = std::string(WECSPH_SOURCE_DIR) + "/cases/";
@@ -30,7 +22,8 @@ void check_shipped(const std::string& plan_name, const std::string& device_name)
   const wec::calibration::CalibrationPlan plan =
       wec::calibration::read_calibration_plan(dir + plan_name);
   ASSERT_TRUE(device.provenance.count("calibration_plan"));
-  EXPECT_EQ(device.provenance.at("calibration_plan"), read(dir + plan_name))
+  EXPECT_EQ(device.provenance.at("calibration_plan"),
+            wec::calibration::clitest::read(dir + plan_name))
       << device_name << " was not made from the shipped " << plan_name
       << ": rerun `wec calibrate cases/" << plan_name << "`";
   const std::string& runs = device.provenance.at("runs");
