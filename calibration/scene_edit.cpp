@@ -65,7 +65,7 @@ toml::table* element(toml::array& arr, const std::string& part, const std::strin
                                walked, part, list.empty() ? "none" : list));
 }
 
-void apply(toml::table& root, const std::string& edit) {
+void apply_edit(toml::table& root, const std::string& edit) {
   const auto eq = edit.find('=');
   if (eq == std::string::npos || eq == 0)
     throw InputError(fmt::format("scene edit '{}': expected KEY=VALUE or KEY+=VALUE", edit));
@@ -125,12 +125,27 @@ std::string edited_scene_text(const std::string& scene_file,
   }
   std::string header = fmt::format("# Derived from {} with the scene edits:\n", scene_file);
   for (const auto& e : edits) {
-    apply(root, e);
+    apply_edit(root, e);
     header += "#   " + e + "\n";
   }
   std::ostringstream out;
   out << header << toml::toml_formatter(root) << "\n";
   return out.str();
+}
+
+toml::table scene_of_run(const std::string& stored_text) {
+  toml::table root;
+  try {
+    root = toml::parse(stored_text);
+  } catch (const toml::parse_error& e) {
+    throw InputError(fmt::format("stored scene:{}:{}: {}", e.source().begin.line,
+                                 e.source().begin.column, e.description()));
+  }
+  const std::string mark = "# --set ";
+  std::istringstream lines(stored_text);
+  for (std::string line; std::getline(lines, line);)
+    if (line.rfind(mark, 0) == 0) apply_edit(root, line.substr(mark.size()));
+  return root;
 }
 
 void write_if_changed(const std::string& file, const std::string& text) {

@@ -13,11 +13,19 @@
 #include <string>
 #include <vector>
 
+#include <toml++/toml.h>
+
 namespace wec::calibration {
 
 // Throws wec::input::InputError naming the edit when a path does not exist, an element name is
 // unknown, or the value does not parse.
 std::string edited_scene_text(const std::string& scene_file, const std::vector<std::string>& edits);
+
+// The scene a run ran, from the text it stored (RunRecord::scene): `wec run --set` keeps the
+// file's text and lists its edits as trailing `# --set KEY=VALUE` comments, which are applied
+// here (a scene made by edited_scene_text already holds its edits). Throws InputError when the
+// text does not parse or an edit does not apply.
+toml::table scene_of_run(const std::string& stored_text);
 
 // Writes `text` to `file` unless the file already holds exactly that text (so its time stamp,
 // and anything keyed on it, stays); creates parent folders.

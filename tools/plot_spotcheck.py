@@ -23,13 +23,18 @@ def main(argv=None):
     out = a.out or a.json.rsplit(".", 1)[0] + ".png"
     pts = r["points"]
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    w = r["wave"]
+    inc = r.get("incident")
     ax.semilogx(r["rom_curve_C"], r["rom_curve_P"], "-", color="C0",
-                label=f"ROM ({r['fidelity']})")
+                label=f"ROM ({r['fidelity']})" + (f", H {inc['H']:.3g} m at the float"
+                                                   if inc else ""))
+    if inc:  # the ROM in the asked wave too: what the delivered wave changes
+        ax.semilogx(r["rom_curve_C"], r["rom_curve_P_target_wave"], ":", color="C0",
+                    label=f"ROM, asked H {w['H']:g} m")
     ax.semilogx([p["C"] for p in pts], [p["P_rom"] for p in pts], "o", color="C0")
     ax.semilogx([p["C"] for p in pts], [p["P_sph"] for p in pts], "s--", color="C3",
                 label=f"SPH (dp = {pts[0]['dp']:g} m)")
     ax.axvline(r["C_opt"], color="0.6", lw=0.8, ls=":")
-    w = r["wave"]
     ax.set_title(f"spot-check: H = {w['H']:g} m, T = {w['T']:g} s; "
                  f"SPH ranks C_opt best: {'yes' if r['sph_ranks_C_opt_best'] else 'no'}",
                  fontsize=9)

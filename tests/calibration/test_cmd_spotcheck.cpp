@@ -98,4 +98,56 @@ TEST(WecSpotcheck, RunsSphAtTheRomOptimumAndItsMultiples) {
   EXPECT_NE(read(log).find("no element named 'wedge'"), std::string::npos) << read(log);
   // factors without 1: exit 2
   EXPECT_EQ(run_wec(args + " --factors 0.5,2", log), 2);
+
+  // --incident: the ROM in the wave an empty-tank run of the same tank and wave delivers (here
+  // the gauge by the paddle, where 2 s of the ramp have arrived)
+  const std::string empty = dir.file("empty");
+  ASSERT_EQ(run_wec("run " + src + "/cases/wave_tank_2d.toml --quiet --threads 1 --out " + empty +
+                        " --set domain.dp=0.2 --set bodies.paddle.prescribed.H=0.1 --set "
+                        "bodies.paddle.prescribed.T=1.5 --set time.end=2",
+                    log),
+            0)
+      << read(log);
+  const std::string inc = " --incident " + empty + " --gauge eta_p1";
+  ASSERT_EQ(run_wec(args + " --factors 0.5,1 --no-run" + inc, log), 0) << read(log);
+  const std::string j3 = read(dir.file("sc/spotcheck.json"));
+  const std::string out3 = read(log);
+  EXPECT_NE(out3.find("incident wave at the float: H "), std::string::npos) << out3;
+  const auto at = j3.find("\"incident\"");
+  ASSERT_NE(at, std::string::npos) << j3;
+  const double H_in = json_number(j3, "H", at);
+  EXPECT_GT(H_in, 0.0);
+  EXPECT_LT(H_in, 0.1);  // still ramping up
+  EXPECT_NEAR(json_number(j3, "H_compared"), H_in, 1e-12);
+  // the runs cover the SPH averaging window: the same window
+  EXPECT_NE(j3.find("\"same_window_as_sph\": true"), std::string::npos) << j3;
+  const auto q1 = j3.find("\"factor\": 1,");
+  const double P_in = json_number(j3, "P_rom", q1),
+               P_asked = json_number(j3, "P_rom_target_wave", q1);
+  EXPECT_NEAR(P_asked, json_number(j3, "P_opt"), 1e-6 * P_asked);
+  // at these heights the ROM's power goes nearly as H²
+  EXPECT_NEAR(P_in / P_asked, (H_in / 0.1) * (H_in / 0.1), 0.03 * P_in / P_asked);
+  EXPECT_NEAR(json_number(j3, "rel_diff", q1),
+              (P_in - json_number(j3, "P_sph", q1)) / json_number(j3, "P_sph", q1), 1e-9);
+  // the study reads the wave the ROM ran in
+  const toml::table st = toml::parse_file(dir.file("sc/spotcheck.toml"));
+  EXPECT_NEAR(st["H"].value_or(0.0), H_in, 1e-9);
+  EXPECT_DOUBLE_EQ(st["H_asked"].value_or(0.0), 0.1);
+  // an incident run of another wave, one with the float in it, or no gauge: exit 2, said why,
+  // before any SPH
+  std::string other_wave = args;
+  other_wave.replace(other_wave.find("--H 0.1 "), 8, "--H 0.12 ");
+  EXPECT_EQ(run_wec(other_wave + " --factors 0.5,1 --no-run" + inc, log), 2);
+  EXPECT_NE(read(log).find("its wave maker makes H = 0.1 m, T = 1.5 s"), std::string::npos)
+      << read(log);
+  EXPECT_EQ(run_wec(args + " --factors 0.5,1 --no-run --gauge eta_p1 --incident " +
+                        dir.file("sc/runs/" + half),
+                    log),
+            2);
+  EXPECT_NE(read(log).find("it has the body 'float'"), std::string::npos) << read(log);
+  EXPECT_EQ(run_wec(args + " --factors 0.5,1 --no-run --incident " + empty, log), 2);
+  EXPECT_NE(read(log).find("--incident needs --gauge"), std::string::npos) << read(log);
+  EXPECT_EQ(run_wec(args + " --factors 0.5,1 --no-run --incident " + empty + " --gauge nope", log),
+            2);
+  EXPECT_NE(read(log).find("no series 'nope'"), std::string::npos) << read(log);
 }

@@ -145,3 +145,19 @@ scene = "s.toml"
     EXPECT_NE(std::string(e.what()).find("is not KEY=VALUE"), std::string::npos) << e.what();
   }
 }
+
+// The scene a `wec run --set` run ran is its stored text with the listed edits applied: the
+// dictionary's own provenance text round-trips to the values the run used.
+TEST(SceneEdit, SceneOfARunAppliesItsSetComments) {
+  auto d = wec::input::Dictionary::from_string(kScene, "s.toml");
+  d->set("bodies.paddle.prescribed.H=0.1");
+  d->set("domain.dp=0.2");
+  const toml::table t = scene_of_run(d->text());
+  EXPECT_DOUBLE_EQ(t["bodies"][0]["prescribed"]["H"].value_or(0.0), 0.1);
+  EXPECT_DOUBLE_EQ(t["domain"]["dp"].value_or(0.0), 0.2);
+  EXPECT_DOUBLE_EQ(t["bodies"][1]["pto"]["C"].value_or(0.0), 3.5e4);
+  // a text without edits is just parsed
+  EXPECT_DOUBLE_EQ(scene_of_run(kScene)["domain"]["dp"].value_or(0.0), 0.05);
+  EXPECT_THROW(scene_of_run("[domain\n"), InputError);
+  EXPECT_THROW(scene_of_run(std::string(kScene) + "\n# --set bodies.wedge.mass=1"), InputError);
+}

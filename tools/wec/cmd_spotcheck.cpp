@@ -3,6 +3,12 @@
 // PTO in a wave tank) at C_opt × each factor (default 1/2, 1, 2); both mean powers, their relative
 // differences and whether SPH also ranks C_opt best go to OUT/spotcheck.json, and a plot of both
 // P(C) curves to OUT/spotcheck.png (tools/plot_spotcheck.py).
+//
+// A wave maker seldom delivers exactly the wave asked for (at dp = 0.2 m in 3D the relaxation
+// zone's H = 0.25 m, T = 2.3 s wave arrives at the float 5% high, 11% in power). With --incident
+// (an empty-tank run of the same tank and wave) the ROM is driven by the height measured there at
+// the float position, as the calibration referred the excitation to it, and the differences are
+// taken against that.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -11,7 +17,9 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
+#include <utility>
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -20,6 +28,7 @@
 #include "calibration/run_store.hpp"
 #include "calibration/scene_edit.hpp"
 #include "calibration/sph_power.hpp"
+#include "calibration/wave_height.hpp"
 #include "rom/device_file.hpp"
 #include "rom/linear_theory.hpp"
 #include "rom/optimise.hpp"
@@ -41,7 +50,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct SpotcheckOptions {
-  std::string device_file, scene, out = "out/spotcheck", runs;
+  std::string device_file, scene, out = "out/spotcheck", runs, incident, gauge;
   std::string wave = "regular", fidelity, float_body = "float", paddle = "paddle";
   double H = 0.25, T = 2.8, end_time = 0;
   std::vector<std::string> device_sets, scene_sets;
@@ -64,10 +73,10 @@ const toml::table* named(const toml::table& root, const std::string& array,
   return nullptr;
 }
 
-// When the incident wave has reached the float and the float's start-up transient has had two
-// periods to settle: wave-maker ramp + travel at the group velocity + 2 T. 0 when the scene does
-// not say where the wave maker and the float are.
-double steady_from(const toml::table& scene, const SpotcheckOptions& o, double depth, double g) {
+// When the incident wave has reached the float: wave-maker ramp + travel at the group velocity
+// (the float's start-up transient then needs about 2 T more). 0 when the scene does not say
+// where the wave maker and the float are.
+double wave_arrival(const toml::table& scene, const SpotcheckOptions& o, double depth, double g) {
   const auto* body = named(scene, "bodies", o.float_body);
   const auto* zone = relaxation_zone(scene);
   const auto* paddle = named(scene, "bodies", o.paddle);
@@ -84,7 +93,54 @@ double steady_from(const toml::table& scene, const SpotcheckOptions& o, double d
   const double k = waves::wavenumber(omega, depth, g);
   const double kh = k * depth;
   const double cg = 0.5 * omega / k * (1 + 2 * kh / std::sinh(2 * kh));
-  return ramp + std::max(0.0, x_float - x_maker) / cg + 2 * o.T;
+  return ramp + std::max(0.0, x_float - x_maker) / cg;
+}
+
+// The wave a scene's wave maker is asked for: {H, T}, or {0, 0} when it has none.
+std::pair<double, double> asked_wave(const toml::table& scene, const std::string& paddle) {
+  const toml::table* maker = relaxation_zone(scene);
+  if (!maker)
+    if (const auto* body = named(scene, "bodies", paddle)) maker = (*body)["prescribed"].as_table();
+  if (!maker) return {0.0, 0.0};
+  return {(*maker)["H"].value_or(0.0), (*maker)["T"].value_or(0.0)};
+}
+
+// The --incident run, checked against the spot-check before any SPH is run: the same wave, the
+// same particle spacing, and no float in it.
+calibration::RunRecord incident_run(const SpotcheckOptions& o, const toml::table& spot_scene) {
+  if (o.gauge.empty())
+    throw input::InputError(
+        "--incident needs --gauge: the incident run's wave gauge at the float position");
+  calibration::RunRecord rec = calibration::read_run_record(o.incident);
+  toml::table scene;
+  try {
+    scene = calibration::scene_of_run(rec.scene);
+  } catch (const input::InputError& e) {
+    throw input::InputError(fmt::format("--incident {}: {}", rec.file, e.what()));
+  }
+  const auto [H, T] = asked_wave(scene, o.paddle);
+  auto differs = [](double a, double b) { return std::abs(a - b) > 1e-9 * std::abs(b); };
+  if (differs(H, o.H) || differs(T, o.T))
+    throw input::InputError(fmt::format(
+        "--incident {}: its wave maker makes H = {:g} m, T = {:g} s; this spot-check's wave is "
+        "H = {:g} m, T = {:g} s",
+        rec.file, H, T, o.H, o.T));
+  if (named(scene, "bodies", o.float_body))
+    throw input::InputError(fmt::format(
+        "--incident {}: it has the body '{}'; the incident wave comes from the tank without the "
+        "float",
+        rec.file, o.float_body));
+  const double dp = spot_scene["domain"]["dp"].value_or(0.0);
+  if (differs(rec.dp, dp))
+    throw input::InputError(fmt::format(
+        "--incident {}: its particle spacing is dp = {:g} m, the spot-check's runs use {:g} m",
+        rec.file, rec.dp, dp));
+  try {
+    (void)rec.channel(o.gauge);
+  } catch (const calibration::CalibrationError& e) {  // names the channels it has
+    throw input::InputError(fmt::format("--gauge {}: {}", o.gauge, e.what()));
+  }
+  return rec;
 }
 
 std::string find_plot_tool() {
@@ -145,14 +201,17 @@ int spotcheck(const SpotcheckOptions& o) {
   const calibration::RunLauncher launcher =
       o.no_run ? calibration::RunLauncher{} : sph_launcher(o.threads);
   struct Point {
-    double factor, C, P_rom, P_sph, t0, t1, wall;
+    double factor, C;
+    double P_rom;         // ROM at the wave compared: the incident run's height, else H
+    double P_rom_target;  // ROM at the asked H
+    double P_sph, t0, t1, wall;
     int periods;
     bool reused;
     std::string dir, scene, source;
     double dp;
   };
   std::vector<Point> points;
-  double steady = 0.0;
+  double steady = 0.0, arrival = 0.0;
   const toml::table source_scene = toml::parse_file(o.scene);
   // the scenes first (a scene error stops the command before any SPH), then the runs
   for (double f : o.factors) {
@@ -170,10 +229,14 @@ int spotcheck(const SpotcheckOptions& o) {
         !(*named(scene, "bodies", o.float_body))["pto"].as_table())
       throw input::InputError(fmt::format("{}: no body '{}' with a [bodies.pto] table (--float)",
                                           o.scene, o.float_body));
-    steady = steady_from(scene, o, device.water.depth, device.water.gravity);
-    points.push_back(Point{f, C, problem.power(C), 0, 0, 0, 0, 0, false,
-                           (fs::path(runs) / tag).string(), scene_file, "", 0});
+    arrival = wave_arrival(scene, o, device.water.depth, device.water.gravity);
+    steady = arrival > 0 ? arrival + 2 * o.T : 0.0;
+    const double P = problem.power(C);
+    points.push_back(Point{f, C, P, P, 0, 0, 0, 0, 0, false, (fs::path(runs) / tag).string(),
+                           scene_file, "", 0});
   }
+  std::optional<calibration::RunRecord> incident;
+  if (!o.incident.empty()) incident = incident_run(o, toml::parse_file(points.front().scene));
   // up to --jobs runs side by side, each its own `wec run` process
   std::vector<calibration::RunRequest> requests;
   for (const Point& p : points)
@@ -199,20 +262,53 @@ int spotcheck(const SpotcheckOptions& o) {
     p.dp = records[k].dp;
   }
 
-  // ---- report ----
   std::size_t best = 0, at_opt = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (points[i].P_sph > points[best].P_sph) best = i;
     if (points[i].factor == 1.0) at_opt = i;
   }
+
+  // ---- the wave delivered at the float (--incident): over the averaging window of the SPH
+  // runs when the incident run covers it, else over its last periods after the wave arrived ----
+  double H_compared = o.H;
+  calibration::MeasuredWave delivered;
+  bool same_window = false;
+  std::vector<double> curve_P_compared = curve_P;
+  if (incident) {
+    const auto& t = incident->time;
+    const Point& p = points[at_opt];
+    same_window = t.front() <= p.t0 + 1e-9 && t.back() >= p.t1 - 1e-9 * p.t1;
+    delivered = same_window
+                    ? calibration::measure_wave_height(*incident, o.gauge, o.T, p.t0, p.t1)
+                    : calibration::measure_wave_height(
+                          *incident, o.gauge, o.T,
+                          std::max({t.front(), arrival, t.back() - o.periods * o.T}), t.back());
+    H_compared = delivered.height;
+    const rom::RegularPowerProblem at_float(device, fid, H_compared, o.T);
+    for (Point& q : points) q.P_rom = at_float.power(q.C);
+    for (std::size_t i = 0; i < curve_C.size(); ++i)
+      curve_P_compared[i] = at_float.power(curve_C[i]);
+  }
+
+  // ---- report ----
+  if (incident)
+    fmt::print(
+        "  incident wave at the float: H {:.4g} m (asked {:g} m), '{}' of {} over [{:.2f}, "
+        "{:.2f}] s ({} T, {}; first-harmonic residual {:.3g}); P_rom is the ROM in that wave\n",
+        delivered.height, o.H, o.gauge, incident->file, delivered.window.begin,
+        delivered.window.end, delivered.periods,
+        same_window ? "the SPH averaging window" : "the incident run's last periods",
+        delivered.residual);
   const bool ranks_best = best == at_opt;
   const bool short_window = points[at_opt].t0 < steady;
-  fmt::print("  {:>8} {:>11} {:>11} {:>11} {:>9}  window\n", "C/C_opt", "C N·s/m", "P_rom W",
-             "P_sph W", "rel diff");
+  fmt::print("  {:>8} {:>11} {:>11} {:>11} {:>9}{}  window\n", "C/C_opt", "C N·s/m", "P_rom W",
+             "P_sph W", "rel diff",
+             incident ? fmt::format(" {:>13}", fmt::format("P_rom(H {:g})", o.H)) : "");
   for (const auto& p : points)
-    fmt::print("  {:>8.3g} {:>11.5g} {:>11.5g} {:>11.5g} {:>8.1f}%  [{:.2f}, {:.2f}] s, {} T{}\n",
-               p.factor, p.C, p.P_rom, p.P_sph, 100 * (p.P_rom - p.P_sph) / p.P_sph, p.t0, p.t1,
-               p.periods, p.reused ? ", reused" : "");
+    fmt::print("  {:>8.3g} {:>11.5g} {:>11.5g} {:>11.5g} {:>8.1f}%{}  [{:.2f}, {:.2f}] s, {} T{}\n",
+               p.factor, p.C, p.P_rom, p.P_sph, 100 * (p.P_rom - p.P_sph) / p.P_sph,
+               incident ? fmt::format(" {:>13.5g}", p.P_rom_target) : "", p.t0, p.t1, p.periods,
+               p.reused ? ", reused" : "");
   fmt::print("  SPH ranks C_opt best: {}{}\n", ranks_best ? "yes" : "NO",
              ranks_best ? "" : fmt::format(" (best: {:.3g} × C_opt)", points[best].factor));
   if (short_window)
@@ -228,6 +324,7 @@ int spotcheck(const SpotcheckOptions& o) {
     j.set("factor", p.factor)
         .set("C", p.C)
         .set("P_rom", p.P_rom)
+        .set("P_rom_target_wave", p.P_rom_target)
         .set("P_sph", p.P_sph)
         .set("rel_diff", (p.P_rom - p.P_sph) / p.P_sph)
         .set("window", std::vector<double>{p.t0, p.t1})
@@ -247,6 +344,7 @@ int spotcheck(const SpotcheckOptions& o) {
   j.set("device", device.source)
       .set("fidelity", fid.name())
       .set("wave", Json::object().set("kind", "regular").set("H", o.H).set("T", o.T))
+      .set("H_compared", H_compared)
       .set("scene", o.scene)
       .set("scene_edits", sets)
       .set("code_version", version)
@@ -260,8 +358,19 @@ int spotcheck(const SpotcheckOptions& o) {
       .set("steady_from", steady)
       .set("window_before_steady", short_window)
       .set("rom_curve_C", curve_C)
-      .set("rom_curve_P", curve_P)
+      .set("rom_curve_P", curve_P_compared)
+      .set("rom_curve_P_target_wave", curve_P)
       .set("wall_seconds", seconds_since(t_start));
+  if (incident)
+    j.set("incident",
+          Json::object()
+              .set("run", incident->file)
+              .set("gauge", o.gauge)
+              .set("H", delivered.height)
+              .set("window", std::vector<double>{delivered.window.begin, delivered.window.end})
+              .set("periods", delivered.periods)
+              .set("same_window_as_sph", same_window)
+              .set("residual", delivered.residual));
   const std::string json = (fs::path(o.out) / "spotcheck.json").string();
   j.write(json);
   fmt::print("  wrote {}\n", json);
@@ -271,7 +380,8 @@ int spotcheck(const SpotcheckOptions& o) {
     t << fmt::format(
              "# wec spotcheck result (see spotcheck.json)\ndevice = {}\nfidelity = \"{}\"\n",
              Json::quote(fs::absolute(o.device_file).string()), fid.name())
-      << fmt::format("H = {:.10g}\nT = {:.10g}\nC_opt = {:.10g}\n", o.H, o.T, opt.C_opt);
+      << fmt::format("H = {:.10g}\nH_asked = {:.10g}\nT = {:.10g}\nC_opt = {:.10g}\n", H_compared,
+                     o.H, o.T, opt.C_opt);
     t << "device_set = [";
     for (std::size_t i = 0; i < o.device_sets.size(); ++i)
       t << (i ? ", " : "") << Json::quote(o.device_sets[i]);
@@ -328,6 +438,11 @@ void register_spotcheck_commands(CLI::App& app) {
   c->add_option("--end-time", o->end_time, "SPH end time, s (default: the scene's time.end)");
   c->add_option("--periods", o->periods, "wave periods averaged at the end of each SPH record")
       ->capture_default_str();
+  c->add_option("--incident", o->incident,
+                "an empty-tank run (folder or run.h5) of the same tank and wave: the ROM is "
+                "driven by the wave height measured there at --gauge, the wave SPH delivers at "
+                "the float (default: the asked H)");
+  c->add_option("--gauge", o->gauge, "the --incident run's wave gauge at the float position");
   c->add_option("--float", o->float_body, "the scene's PTO body")->capture_default_str();
   c->add_option("--paddle", o->paddle, "the scene's wave paddle (scenes without a relaxation zone)")
       ->capture_default_str();

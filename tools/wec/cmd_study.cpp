@@ -25,11 +25,11 @@
 #include "calibration/calibration_error.hpp"
 #include "calibration/convergence.hpp"
 #include "calibration/device_body_model.hpp"
-#include "calibration/fourier_projection.hpp"
 #include "calibration/free_decay_fit.hpp"
 #include "calibration/pitch_decay_model.hpp"
 #include "calibration/run_store.hpp"
 #include "calibration/scene_edit.hpp"
+#include "calibration/wave_height.hpp"
 #include "rom/device_file.hpp"
 #include "rom/power.hpp"
 #include "sph/input/parameter_dictionary.hpp"
@@ -126,6 +126,7 @@ RunRecord obtain(const StudyOptions& o, const std::string& runs, const std::stri
 struct FidelityRow {
   std::string spotcheck, level;
   double H = 0, T = 0, C = 0, factor = 0, P_rom = 0, P_sph = 0, seconds_per_eval = 0, dp = 0;
+  double H_asked = 0;  // the spot-check's asked H when the ROM ran in the delivered one (H)
 };
 
 std::vector<FidelityRow> fidelity_study(const std::string& file) {
@@ -136,7 +137,9 @@ std::vector<FidelityRow> fidelity_study(const std::string& file) {
     throw input::InputError(fmt::format("{}: {}", file, e.description()));
   }
   const std::string device_file = t["device"].value_or(std::string());
+  // H: the wave the spot-check compared in (the delivered one with `wec spotcheck --incident`)
   const double H = t["H"].value_or(0.0), T = t["T"].value_or(0.0);
+  const double H_asked = t["H_asked"].value_or(H);
   const auto* pts = t["points"].as_array();
   if (device_file.empty() || !(H > 0) || !(T > 0) || !pts)
     throw input::InputError(file + ": not a `wec spotcheck` spotcheck.toml");
@@ -160,7 +163,8 @@ std::vector<FidelityRow> fidelity_study(const std::string& file) {
                     0,
                     p["P_sph"].value_or(0.0),
                     0,
-                    p["dp"].value_or(0.0)};
+                    p["dp"].value_or(0.0),
+                    H_asked};
       const auto t0 = std::chrono::steady_clock::now();
       r.P_rom = problem.power(r.C);
       r.seconds_per_eval = seconds_since(t0);
@@ -255,15 +259,11 @@ int study_accuracy(const StudyOptions& o) {
       e.push_back(fmt::format("time.end={:g}", o.wave_end));
       Level l;
       const RunRecord rec = obtain(o, runs, "wave_" + dp_tag(dp), o.wave_scene, e, dp, l);
-      const auto& eta = rec.channel(o.gauge);
-      const double omega = 2 * std::numbers::pi / o.T;
-      const auto w =
-          calibration::whole_periods(o.T, rec.time.back() - o.periods * o.T, rec.time.back());
-      const auto h1 = calibration::project_harmonic(rec.time, eta, omega, 1, w);
-      const double mean = calibration::window_mean(rec.time, eta, w);
-      const std::vector<calibration::Harmonic> hs{h1};
-      l.value = 2 * h1.amplitude();
-      l.residual = calibration::unexplained_fraction(rec.time, eta, omega, mean, hs, w);
+      const auto w = calibration::measure_wave_height(
+          rec, o.gauge, o.T, std::max(rec.time.front(), rec.time.back() - o.periods * o.T),
+          rec.time.back());
+      l.value = w.height;
+      l.residual = w.residual;
       wave.push_back(l);
       fmt::print("  wave dp {:g} m: height at {} {:.4f} m (target {:g} m)\n", dp, o.gauge, l.value,
                  o.H);
@@ -324,15 +324,21 @@ int study_accuracy(const StudyOptions& o) {
     md << "## (b) ROM fidelity against SPH spot-checks\n\n"
        << "Mean power of each ROM level at the spot-check dampings, against SPH's; time per "
           "evaluation is the wall time of one mean-power evaluation (CVODE, 3 ramp + 5+ "
-          "transient + 30 averaged periods).\n\n"
+          "transient + 30 averaged periods). Where the spot-check measured the wave its SPH "
+          "tank delivers at the float (`wec spotcheck --incident`), the ROM runs in that wave "
+          "(its height in brackets).\n\n"
        << "| spot-check | level | C/C_opt | C (N·s/m) | P_rom (W) | P_sph (W) | error | time per "
           "evaluation (ms) |\n|---|---|---|---|---|---|---|---|\n";
     for (const auto& r : rows) {
       const double err = (r.P_rom - r.P_sph) / r.P_sph;
+      const std::string wave =
+          std::abs(r.H - r.H_asked) > 1e-9 * r.H_asked
+              ? fmt::format("H {:g} ({:.4g} at the float) T {:g}", r.H_asked, r.H, r.T)
+              : fmt::format("H {:g} T {:g}", r.H, r.T);
       md << fmt::format(
-          "| H {:g} T {:g} (SPH dp {:g}) | {} | {:g} | {:.5g} | {:.4g} | {:.4g} | "
+          "| {} (SPH dp {:g}) | {} | {:g} | {:.5g} | {:.4g} | {:.4g} | "
           "{:+.1f}% | {:.2f} |\n",
-          r.H, r.T, r.dp, r.level, r.factor, r.C, r.P_rom, r.P_sph, 100 * err,
+          wave, r.dp, r.level, r.factor, r.C, r.P_rom, r.P_sph, 100 * err,
           1e3 * r.seconds_per_eval);
       csv << fmt::format("{},{},{},{},{},{:.8g},{:.8g},{:.8g},{:.6g},{:.6g},{}\n", r.spotcheck,
                          r.level, r.H, r.T, r.factor, r.C, r.P_rom, r.P_sph, err,
