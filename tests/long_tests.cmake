@@ -13,6 +13,7 @@ set_tests_properties(ForcedOscillation.RadiationMomentHasAStableFirstHarmonic2D 
 # the Zhao wedge at dp = 0.0018 m: 906 000 particles, about 2 h single-threaded here
 set_tests_properties(WedgeZhao1996.ForceWithinFifteenPercentFromTwoAndAHalfMillisecondsAtFineDp
                      PROPERTIES TIMEOUT 14400)
-# three 3D SPH runs side by side: hours, above the validation label's 3600 s
+# four 3D SPH runs side by side per point: hours, above the validation label's 3600 s
 set_tests_properties(SpotCheck3D.ShippedCalibrationPredictsSphPowerAtItsOptimum
+                     SpotCheck3D.ShippedCalibrationPredictsSphPowerAtItsOptimumT23
                      PROPERTIES TIMEOUT 10800)
