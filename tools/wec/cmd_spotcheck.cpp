@@ -277,9 +277,12 @@ int spotcheck(const SpotcheckOptions& o) {
   if (incident) {
     const auto& t = incident->time;
     const Point& p = points[at_opt];
-    same_window = t.front() <= p.t0 + 1e-9 && t.back() >= p.t1 - 1e-9 * p.t1;
+    // "the same window" to a hundredth of a period: the runs' last output times differ by a step
+    const double t1 = std::min(p.t1, t.back());
+    same_window = t.front() <= p.t0 + 1e-9 && t.back() >= p.t1 - 0.01 * o.T;
     delivered = same_window
-                    ? calibration::measure_wave_height(*incident, o.gauge, o.T, p.t0, p.t1)
+                    ? calibration::measure_wave_height(
+                          *incident, o.gauge, o.T, std::max(t.front(), t1 - p.periods * o.T), t1)
                     : calibration::measure_wave_height(
                           *incident, o.gauge, o.T,
                           std::max({t.front(), arrival, t.back() - o.periods * o.T}), t.back());
