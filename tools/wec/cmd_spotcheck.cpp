@@ -5,7 +5,7 @@
 // P(C) curves to OUT/spotcheck.png (tools/plot_spotcheck.py).
 //
 // A wave maker seldom delivers exactly the wave asked for (at dp = 0.2 m in 3D the relaxation
-// zone's H = 0.25 m, T = 2.3 s wave arrives at the float 5% high, 11% in power). With --incident
+// zone's H = 0.25 m, T = 2.3 s wave arrives at the float 4% high, 8% in power). With --incident
 // (an empty-tank run of the same tank and wave) the ROM is driven by the height measured there at
 // the float position, as the calibration referred the excitation to it, and the differences are
 // taken against that.
