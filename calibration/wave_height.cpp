@@ -1,5 +1,6 @@
 #include "calibration/wave_height.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
