@@ -32,6 +32,33 @@ std::string read_text(const std::string& file) {
   return ss.str();
 }
 
+// TOML values equal as a scene reader sees them: an integer and a float of the same value are
+// the same number (a scene edit `time.end=24` writes an integer where the file says 24.0).
+bool same_value(const toml::node& a, const toml::node& b) {
+  if (a.is_number() && b.is_number()) return a.value<double>() == b.value<double>();
+  if (a.type() != b.type()) return false;
+  if (const auto* ta = a.as_table()) {
+    const auto& tb = *b.as_table();
+    if (ta->size() != tb.size()) return false;
+    for (const auto& [key, value] : *ta) {
+      const toml::node* other = tb.get(key.str());
+      if (!other || !same_value(value, *other)) return false;
+    }
+    return true;
+  }
+  if (const auto* aa = a.as_array()) {
+    const auto& ab = *b.as_array();
+    if (aa->size() != ab.size()) return false;
+    for (std::size_t i = 0; i < aa->size(); ++i)
+      if (!same_value(*aa->get(i), *ab.get(i))) return false;
+    return true;
+  }
+  std::ostringstream sa, sb;  // strings, booleans, dates and times: their TOML text
+  a.visit([&](const auto& v) { sa << v; });
+  b.visit([&](const auto& v) { sb << v; });
+  return sa.str() == sb.str();
+}
+
 // The reasons a stored run cannot stand for the planned one; empty when it can.
 std::string mismatch(const RunRecord& rec, const std::string& scene_file,
                      const std::string& scene_text, double dp, bool same_commit,
@@ -69,7 +96,8 @@ bool same_scene(const std::string& stored, const std::string& file_text) {
   if (stored == file_text) return true;
   if (stored.find("# --set ") != std::string::npos) return false;
   try {
-    return toml::parse(std::string_view(stored)) == toml::parse(std::string_view(file_text));
+    return same_value(toml::parse(std::string_view(stored)),
+                      toml::parse(std::string_view(file_text)));
   } catch (const toml::parse_error&) {
     return false;
   }

@@ -26,7 +26,8 @@ struct ObtainedRun {
 };
 
 // Scenes match when the texts are equal, or when both parse as TOML to equal tables (comments
-// and layout may differ) and the stored text carries no `--set` overrides.
+// and layout may differ; an integer equals a float of the same value) and the stored text
+// carries no `--set` overrides.
 bool same_scene(const std::string& stored, const std::string& file_text);
 
 // Code versions match when equal, or (same_commit false) when the release parts before the

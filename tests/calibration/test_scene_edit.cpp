@@ -161,3 +161,27 @@ TEST(SceneEdit, SceneOfARunAppliesItsSetComments) {
   EXPECT_THROW(scene_of_run("[domain\n"), InputError);
   EXPECT_THROW(scene_of_run(std::string(kScene) + "\n# --set bodies.wedge.mass=1"), InputError);
 }
+
+// A reused run's scene is compared as a scene reader sees it: layout, comments and the integer
+// or float spelling of a number do not matter; values, keys and `--set` comments do.
+TEST(SceneEdit, SameSceneComparesNumbersByValue) {
+  const std::string file = "[time]\nend = 24.0\n[[bodies]]\nname = \"float\"\nlower = [1.0, -2]\n";
+  EXPECT_TRUE(same_scene(file, file));
+  EXPECT_TRUE(
+      same_scene("# edited\n[time]\nend = 24\n[[bodies]]\nname = 'float'\n"
+                 "lower = [1, -2.0]\n",
+                 file));
+  EXPECT_FALSE(
+      same_scene("[time]\nend = 24.5\n[[bodies]]\nname = \"float\"\nlower = [1.0, -2]\n", file));
+  EXPECT_FALSE(
+      same_scene("[time]\nend = 24.0\n[[bodies]]\nname = \"paddle\"\nlower = [1.0, -2]\n", file));
+  EXPECT_FALSE(
+      same_scene("[time]\nend = 24.0\n[[bodies]]\nname = \"float\"\nlower = [1.0]\n", file));
+  EXPECT_FALSE(
+      same_scene("[time]\nend = 24.0\nstart = 0.0\n[[bodies]]\nname = \"float\"\n"
+                 "lower = [1.0, -2]\n",
+                 file));
+  EXPECT_FALSE(
+      same_scene("[time]\nend = \"24\"\n[[bodies]]\nname = \"float\"\nlower = [1.0, -2]\n", file));
+  EXPECT_FALSE(same_scene(file + "# --set time.end=24\n", file));
+}

@@ -27,10 +27,7 @@ namespace ct = wec::calibration::clitest;
 
 namespace {
 
-// end_time: the SPH runs' length; set_end: whether the spot-check sets it (the scene's own end
-// is not set again: an edit time.end=24 is a TOML integer, which a run of the scene's 24.0 does
-// not match when reused)
-void check_point(double T, double end_time, bool set_end) {
+void check_point(double T, double end_time) {
   const std::string src = WECSPH_SOURCE_DIR;
   const std::string device = src + "/cases/wavestar_1to10.sph.toml";
   ASSERT_TRUE(std::filesystem::exists(device))
@@ -53,9 +50,9 @@ void check_point(double T, double end_time, bool set_end) {
         (out / "empty.log").string());
   });
   const std::string args = fmt::format(
-      "spotcheck {} --scene {}/cases/wavestar_pto_relax_3d.toml --wave regular --H 0.25 --T {:g}{} "
-      "--factors 0.5,1,2 --jobs 3 --threads 1 --no-plot --out {}",
-      device, src, T, set_end ? fmt::format(" --end-time {:g}", end_time) : "", out.string());
+      "spotcheck {} --scene {}/cases/wavestar_pto_relax_3d.toml --wave regular --H 0.25 --T {:g} "
+      "--end-time {:g} --factors 0.5,1,2 --jobs 3 --threads 1 --no-plot --out {}",
+      device, src, T, end_time, out.string());
   const std::string log = (out / "spotcheck.log").string();
   const int rc_runs = ct::run_wec(args, log);
   ASSERT_EQ(incident.get(), 0) << ct::read((out / "empty.log").string());
@@ -81,11 +78,11 @@ void check_point(double T, double end_time, bool set_end) {
 
 // the seed's wave; 24 s: the window (3 T, from 15.6 s) starts after ramp + travel + 2 T = 12.6 s
 TEST(SpotCheck3D, ShippedCalibrationPredictsSphPowerAtItsOptimum) {
-  check_point(2.8, 24.0, false);
+  check_point(2.8, 24.0);
 }
 
 // near the device's peak period (docs/RESULTS.md); 18.5 s: the window (from 11.6 s) starts
 // after 11.0 s
 TEST(SpotCheck3D, ShippedCalibrationPredictsSphPowerAtItsOptimumT23) {
-  check_point(2.3, 18.5, true);
+  check_point(2.3, 18.5);
 }
