@@ -19,7 +19,6 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
-#include <utility>
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -96,18 +95,9 @@ double wave_arrival(const toml::table& scene, const SpotcheckOptions& o, double 
   return ramp + std::max(0.0, x_float - x_maker) / cg;
 }
 
-// The wave a scene's wave maker is asked for: {H, T}, or {0, 0} when it has none.
-std::pair<double, double> asked_wave(const toml::table& scene, const std::string& paddle) {
-  const toml::table* maker = relaxation_zone(scene);
-  if (!maker)
-    if (const auto* body = named(scene, "bodies", paddle)) maker = (*body)["prescribed"].as_table();
-  if (!maker) return {0.0, 0.0};
-  return {(*maker)["H"].value_or(0.0), (*maker)["T"].value_or(0.0)};
-}
-
 // The --incident run, checked against the spot-check before any SPH is run: the same wave, the
 // same particle spacing, and no float in it.
-calibration::RunRecord incident_run(const SpotcheckOptions& o, const toml::table& spot_scene) {
+calibration::RunRecord incident_run(const SpotcheckOptions& o, double dp) {
   if (o.gauge.empty())
     throw input::InputError(
         "--incident needs --gauge: the incident run's wave gauge at the float position");
@@ -118,7 +108,7 @@ calibration::RunRecord incident_run(const SpotcheckOptions& o, const toml::table
   } catch (const input::InputError& e) {
     throw input::InputError(fmt::format("--incident {}: {}", rec.file, e.what()));
   }
-  const auto [H, T] = asked_wave(scene, o.paddle);
+  const auto [H, T] = wave_maker_wave(scene, o.paddle);
   auto differs = [](double a, double b) { return std::abs(a - b) > 1e-9 * std::abs(b); };
   if (differs(H, o.H) || differs(T, o.T))
     throw input::InputError(fmt::format(
@@ -130,7 +120,6 @@ calibration::RunRecord incident_run(const SpotcheckOptions& o, const toml::table
         "--incident {}: it has the body '{}'; the incident wave comes from the tank without the "
         "float",
         rec.file, o.float_body));
-  const double dp = spot_scene["domain"]["dp"].value_or(0.0);
   if (differs(rec.dp, dp))
     throw input::InputError(fmt::format(
         "--incident {}: its particle spacing is dp = {:g} m, the spot-check's runs use {:g} m",
@@ -211,7 +200,7 @@ int spotcheck(const SpotcheckOptions& o) {
     double dp;
   };
   std::vector<Point> points;
-  double steady = 0.0, arrival = 0.0;
+  double steady = 0.0, arrival = 0.0, dp = 0.0;  // the same for every point
   const toml::table source_scene = toml::parse_file(o.scene);
   // the scenes first (a scene error stops the command before any SPH), then the runs
   for (double f : o.factors) {
@@ -231,12 +220,13 @@ int spotcheck(const SpotcheckOptions& o) {
                                           o.scene, o.float_body));
     arrival = wave_arrival(scene, o, device.water.depth, device.water.gravity);
     steady = arrival > 0 ? arrival + 2 * o.T : 0.0;
+    dp = scene["domain"]["dp"].value_or(0.0);
     const double P = problem.power(C);
     points.push_back(Point{f, C, P, P, 0, 0, 0, 0, 0, false, (fs::path(runs) / tag).string(),
                            scene_file, "", 0});
   }
   std::optional<calibration::RunRecord> incident;
-  if (!o.incident.empty()) incident = incident_run(o, toml::parse_file(points.front().scene));
+  if (!o.incident.empty()) incident = incident_run(o, dp);
   // up to --jobs runs side by side, each its own `wec run` process
   std::vector<calibration::RunRequest> requests;
   for (const Point& p : points)
