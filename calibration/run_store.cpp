@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <deque>
 #include <exception>
 #include <filesystem>
 #include <fstream>
@@ -109,54 +110,87 @@ bool same_version(const std::string& stored, const std::string& current, bool sa
   return stored.substr(0, stored.find(' ')) == current.substr(0, current.find(' '));
 }
 
+std::string last_lines(const std::string& file, std::size_t n) {
+  std::ifstream in(file);
+  std::deque<std::string> lines;
+  for (std::string line; std::getline(in, line);) {
+    lines.push_back(line);
+    if (lines.size() > n) lines.pop_front();
+  }
+  std::string out;
+  for (const auto& l : lines) out += "\n    " + l;
+  return out;
+}
+
+RunState run_state(const std::string& scene_file, const std::string& directory, double dp,
+                   bool same_commit, const std::string& code_version, RunRecord& record,
+                   std::string& why) {
+  const std::string h5 = (fs::path(directory) / "run.h5").string();
+  if (!fs::exists(h5)) return RunState::absent;
+  record = read_run_record(h5);
+  why = mismatch(record, scene_file, read_text(scene_file), dp, same_commit, code_version);
+  if (why.empty()) why = particle_mismatch(record, scene_file);
+  if (!why.empty()) return RunState::mismatched;
+  if (record.finished()) return RunState::finished;
+  // stopped before its end: killed (no summary) or stopped by a signal (end_time short)
+  return fs::exists(fs::path(directory) / "checkpoint.h5") ? RunState::resumable
+                                                           : RunState::unfinished;
+}
+
+std::string cannot_reuse(const std::string& label, const std::string& directory,
+                         const std::string& why) {
+  return fmt::format(
+      "run {}: {} cannot be reused: {}; remove that folder to rerun it, or point the runs folder "
+      "elsewhere",
+      label, (fs::path(directory) / "run.h5").string(), why);
+}
+
 RunRecord obtain_run(const std::string& label, const std::string& scene_file,
                      const std::string& directory, double dp, bool same_commit,
                      const RunLauncher& launcher, const std::string& code_version,
                      std::ostream& log, bool* reused) {
   const std::string h5 = (fs::path(directory) / "run.h5").string();
   const std::string scene_text = read_text(scene_file);
+  RunRecord rec;
+  std::string why;
+  const RunState state = run_state(scene_file, directory, dp, same_commit, code_version, rec, why);
+  const double stopped_at = rec.time.empty() ? 0.0 : rec.time.back();
   bool resume = false;
-  if (fs::exists(h5)) {
-    RunRecord rec = read_run_record(h5);
-    std::string why = mismatch(rec, scene_file, scene_text, dp, same_commit, code_version);
-    if (why.empty()) why = particle_mismatch(rec, scene_file);
-    if (!why.empty())
-      throw CalibrationError(fmt::format(
-          "run {}: {} cannot be reused: {}; remove that folder to rerun it, or point the runs "
-          "folder elsewhere",
-          label, h5, why));
-    if (rec.finished()) {
+  switch (state) {
+    case RunState::mismatched:
+      throw CalibrationError(cannot_reuse(label, directory, why));
+    case RunState::finished:
       if (reused) *reused = true;
       log << fmt::format("  {:<24} reused  {}\n", label, h5);
       return rec;
-    }
-    // stopped before its end: killed (no summary) or stopped by a signal (end_time short)
-    const std::string checkpoint = (fs::path(directory) / "checkpoint.h5").string();
-    if (!fs::exists(checkpoint))
+    case RunState::unfinished:
       throw CalibrationError(fmt::format(
           "run {}: {} is unfinished (stopped at t = {:.4g} s) and there is no checkpoint to "
           "continue it from; remove that folder to rerun it",
-          label, h5, rec.time.empty() ? 0.0 : rec.time.back()));
-    if (!launcher)
-      throw CalibrationError(
-          fmt::format("run {}: {} is unfinished and running SPH was not allowed", label, h5));
-    resume = true;
-    log << fmt::format("  {:<24} resuming wec run {} --resume {} (stopped at t = {:.4g} s)\n",
-                       label, scene_file, directory, rec.time.empty() ? 0.0 : rec.time.back())
-        << std::flush;
-  } else {
-    if (!launcher)
-      throw CalibrationError(
-          fmt::format("run {}: {} does not exist and running SPH was not allowed", label, h5));
-    log << fmt::format("  {:<24} running wec run {} --out {}\n", label, scene_file, directory)
-        << std::flush;
+          label, h5, stopped_at));
+    case RunState::resumable:
+      if (!launcher)
+        throw CalibrationError(
+            fmt::format("run {}: {} is unfinished and running SPH was not allowed", label, h5));
+      resume = true;
+      log << fmt::format("  {:<24} resuming wec run {} --resume {} (stopped at t = {:.4g} s)\n",
+                         label, scene_file, directory, stopped_at)
+          << std::flush;
+      break;
+    case RunState::absent:
+      if (!launcher)
+        throw CalibrationError(
+            fmt::format("run {}: {} does not exist and running SPH was not allowed", label, h5));
+      log << fmt::format("  {:<24} running wec run {} --out {}\n", label, scene_file, directory)
+          << std::flush;
+      break;
   }
   launcher(scene_file, directory, resume);
   if (!fs::exists(h5))
     throw CalibrationError(
         fmt::format("run {}: the SPH run finished without writing {}", label, h5));
-  RunRecord rec = read_run_record(h5);
-  const std::string why = mismatch(rec, scene_file, scene_text, dp, same_commit, code_version);
+  rec = read_run_record(h5);
+  why = mismatch(rec, scene_file, scene_text, dp, same_commit, code_version);
   if (!why.empty())
     throw CalibrationError(
         fmt::format("run {}: the run just made does not match the plan: {}", label, why));
@@ -241,16 +275,24 @@ std::vector<RunOutcome> obtain_runs_side_by_side(const std::vector<RunRequest>& 
   return out;
 }
 
-std::vector<ObtainedRun> obtain_runs(const CalibrationPlan& plan, const RunLauncher& launcher,
-                                     const std::string& code_version, std::ostream& log) {
+std::vector<ObtainedRun> obtain_runs_by(const CalibrationPlan& plan, const BatchRunner& batch,
+                                        const std::string& code_version, std::ostream& log) {
   const std::vector<RunRequest> requests = plan_requests(plan);  // before any job starts
-  auto outcomes = obtain_runs_side_by_side(requests, plan.jobs, plan.dp, plan.same_commit, launcher,
-                                           code_version, log);
+  auto outcomes = batch(requests, plan.dp, plan.same_commit, code_version, log);
   std::vector<ObtainedRun> out(plan.runs.size());
   for (std::size_t i = 0; i < out.size(); ++i)
     out[i] = {&plan.runs[i], requests[i].directory, outcomes[i].reused,
               std::move(outcomes[i].record)};
   return out;
+}
+
+std::vector<ObtainedRun> obtain_runs(const CalibrationPlan& plan, const RunLauncher& launcher,
+                                     const std::string& code_version, std::ostream& log) {
+  const BatchRunner local = [&](const std::vector<RunRequest>& requests, double dp,
+                                bool same_commit, const std::string& version, std::ostream& l) {
+    return obtain_runs_side_by_side(requests, plan.jobs, dp, same_commit, launcher, version, l);
+  };
+  return obtain_runs_by(plan, local, code_version, log);
 }
 
 std::vector<ObtainedRun> finished_runs(const CalibrationPlan& plan, const std::string& code_version,

@@ -34,6 +34,26 @@ bool same_scene(const std::string& stored, const std::string& file_text);
 // first space are equal ("0.1.0 (commit abc)" vs "0.1.0 (commit def)").
 bool same_version(const std::string& stored, const std::string& current, bool same_commit);
 
+// What DIR/run.h5 is to a planned run (read_run_record's errors pass through).
+enum class RunState {
+  absent,      // no DIR/run.h5
+  mismatched,  // made from another scene, by another version or at another dp (`why` says)
+  finished,    // matches and reached its end: reused
+  resumable,   // matches, stopped short of its end, DIR/checkpoint.h5 is there to continue from
+  unfinished,  // matches, stopped short of its end, no checkpoint
+};
+// `record` gets the run's record when there is one; `why` the mismatch.
+RunState run_state(const std::string& scene_file, const std::string& directory, double dp,
+                   bool same_commit, const std::string& code_version, RunRecord& record,
+                   std::string& why);
+// The message for a mismatched run: the reason and what to do.
+std::string cannot_reuse(const std::string& label, const std::string& directory,
+                         const std::string& why);
+
+// The last `n` lines of a text file (a run's log), each on a new indented line; empty when it
+// cannot be read.
+std::string last_lines(const std::string& file, std::size_t n);
+
 // One run: DIR/run.h5 reused when it was made from `scene_text` by a matching version (and, when
 // dp > 0, at that particle spacing), else made by `launcher` from `scene_file`. A matching run
 // that did not finish (killed without its end-of-run summary, or stopped by a signal short of
@@ -65,6 +85,13 @@ std::vector<RunOutcome> obtain_runs_side_by_side(const std::vector<RunRequest>& 
                                                  const std::string& code_version,
                                                  std::ostream& log);
 
+// Finds or makes a batch of runs with obtain_runs_side_by_side's contract (every request's
+// outcome, in order, or a CalibrationError): the local processes of obtain_runs_side_by_side,
+// or a Slurm job array (slurm_executor.hpp).
+using BatchRunner = std::function<std::vector<RunOutcome>(
+    const std::vector<RunRequest>& requests, double dp, bool same_commit,
+    const std::string& code_version, std::ostream& log)>;
+
 // The scene file a planned run is made from: its `scene`, or, when the plan or the run has scene
 // edits (`set`), the derived file <runs>/scenes/<name>.toml (written when it changed).
 std::string run_scene_file(const CalibrationPlan& plan, const PlannedRun& run);
@@ -76,6 +103,10 @@ std::string run_scene_file(const CalibrationPlan& plan, const PlannedRun& run);
 // every started run has finished).
 std::vector<ObtainedRun> obtain_runs(const CalibrationPlan& plan, const RunLauncher& launcher,
                                      const std::string& code_version, std::ostream& log);
+
+// The same through `batch` (the plan's jobs do not apply: `batch` has its own).
+std::vector<ObtainedRun> obtain_runs_by(const CalibrationPlan& plan, const BatchRunner& batch,
+                                        const std::string& code_version, std::ostream& log);
 
 // The runs of the plan that exist, match and have finished, in plan order, without running
 // anything (a preview of a plan whose SPH is still going); each other run goes to `missing` as

@@ -18,7 +18,7 @@
 #include "sph/input/parameter_dictionary.hpp"
 #include "sph/version.hpp"
 #include "tools/wec/commands.hpp"
-#include "tools/wec/sph_launcher.hpp"
+#include "tools/wec/executor.hpp"
 
 namespace wec::cli {
 
@@ -32,6 +32,7 @@ struct CalibrateOptions {
   bool accept_poor = false;
   int threads = 0;
   int jobs = 0;
+  ExecutorOptions executor;
 };
 
 std::string read_text(const std::string& file) {
@@ -67,9 +68,11 @@ int calibrate(const CalibrateOptions& o) {
   std::cout << fmt::format("wec calibrate {}: {} runs at dp = {} m in {}\n", o.plan,
                            plan.runs.size(), plan.dp, plan.runs_directory);
   if (o.preview) return preview(o, plan, device, version);
-  const auto runs = calibration::obtain_runs(
+  const auto executor = std::make_shared<std::string>();
+  const auto runs = calibration::obtain_runs_by(
       plan,
-      o.no_run ? calibration::RunLauncher{} : sph_launcher(o.threads ? o.threads : plan.threads),
+      batch_runner(o.executor, o.no_run, plan.jobs, o.threads ? o.threads : plan.threads,
+                   "calibrate", executor),
       version, std::cout);
   const auto result =
       calibration::calibrate(plan, runs, calibration::body_model_of(device), version);
@@ -89,6 +92,7 @@ int calibrate(const CalibrateOptions& o) {
   if (!result.problems.empty()) header.push_back("POOR FITS ACCEPTED: see provenance.problems");
   auto prov = result.provenance;
   prov["calibration_plan"] = read_text(plan.file);
+  prov["executor"] = *executor;  // where the runs were made: the one line a Slurm run changes
   if (!plan.device_edits.empty())
     header.push_back("Starting device file edited by the plan's device_set: " +
                      fmt::format("{}", fmt::join(plan.device_edits, "; ")));
@@ -123,10 +127,14 @@ void register_calibration_commands(CLI::App& app) {
                   "SPH runs made side by side, each its own process (default: the plan's "
                   "sph.jobs, else 1)")
       ->check(CLI::Range(1, 1024));
+  add_executor_options(cmd, opts->executor);
   cmd->callback([opts] {
+    check_executor(opts->executor, "calibrate");
     int rc = 0;
     try {
       rc = calibrate(*opts);
+    } catch (const calibration::RunsQueued& e) {
+      std::cout << "wec calibrate: " << e.what() << "\n";
     } catch (const input::InputError& e) {
       std::cerr << e.what() << "\n";
       throw CLI::RuntimeError(2);

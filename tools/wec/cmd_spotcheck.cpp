@@ -38,8 +38,8 @@
 #include "sph/waves/relaxation_zone_effect.hpp"
 #include "sph/waves/wave_theory.hpp"
 #include "tools/wec/commands.hpp"
+#include "tools/wec/executor.hpp"
 #include "tools/wec/json.hpp"
-#include "tools/wec/sph_launcher.hpp"
 #include "tools/wec/wave_maker.hpp"
 
 namespace wec::cli {
@@ -56,6 +56,7 @@ struct SpotcheckOptions {
   std::vector<double> factors{0.5, 1.0, 2.0};
   int periods = 3, threads = 1, jobs = 1;
   bool no_run = false, no_plot = false;
+  ExecutorOptions executor;
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -187,8 +188,9 @@ int spotcheck(const SpotcheckOptions& o) {
   // ---- SPH at each factor ----
   const std::string runs = o.runs.empty() ? (fs::path(o.out) / "runs").string() : o.runs;
   const std::string version = wec::version_string();
-  const calibration::RunLauncher launcher =
-      o.no_run ? calibration::RunLauncher{} : sph_launcher(o.threads);
+  const auto executor = std::make_shared<std::string>();
+  const calibration::BatchRunner batch =
+      batch_runner(o.executor, o.no_run, o.jobs, o.threads, "spotcheck", executor);
   struct Point {
     double factor, C;
     double P_rom;         // ROM at the wave compared: the incident run's height, else H
@@ -227,12 +229,11 @@ int spotcheck(const SpotcheckOptions& o) {
   }
   std::optional<calibration::RunRecord> incident;
   if (!o.incident.empty()) incident = incident_run(o, dp);
-  // up to --jobs runs side by side, each its own `wec run` process
+  // up to --jobs runs side by side, each its own `wec run` process, or one Slurm job array
   std::vector<calibration::RunRequest> requests;
   for (const Point& p : points)
     requests.push_back({"'" + fs::path(p.dir).filename().string() + "'", p.scene, p.dir});
-  const auto outcomes = calibration::obtain_runs_side_by_side(requests, o.jobs, 0.0, false,
-                                                              launcher, version, std::cout);
+  const auto outcomes = batch(requests, 0.0, false, version, std::cout);
   std::vector<calibration::RunRecord> records;
   for (std::size_t k = 0; k < points.size(); ++k) {
     records.push_back(outcomes[k].record);
@@ -341,6 +342,7 @@ int spotcheck(const SpotcheckOptions& o) {
       .set("scene", o.scene)
       .set("scene_edits", sets)
       .set("code_version", version)
+      .set("executor", *executor)
       .set("C_opt", opt.C_opt)
       .set("P_opt", opt.P_opt)
       .set("rom_evaluations", opt.evaluations)
@@ -450,9 +452,13 @@ void register_spotcheck_commands(CLI::App& app) {
       ->capture_default_str();
   c->add_flag("--no-run", o->no_run, "use only existing SPH runs; a missing run is an error");
   c->add_flag("--no-plot", o->no_plot, "skip the PNG");
+  add_executor_options(c, o->executor);
   c->callback([o] {
+    check_executor(o->executor, "spotcheck");
     try {
       spotcheck(*o);
+    } catch (const calibration::RunsQueued& e) {
+      std::cout << "wec spotcheck: " << e.what() << "\n";
     } catch (const input::InputError& e) {
       std::cerr << "wec spotcheck: " << e.what() << "\n";
       throw CLI::RuntimeError(2);

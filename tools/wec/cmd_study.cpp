@@ -35,7 +35,7 @@
 #include "sph/input/parameter_dictionary.hpp"
 #include "sph/version.hpp"
 #include "tools/wec/commands.hpp"
-#include "tools/wec/sph_launcher.hpp"
+#include "tools/wec/executor.hpp"
 #include "tools/wec/wave_maker.hpp"
 
 namespace wec::cli {
@@ -53,9 +53,10 @@ struct StudyOptions {
   std::vector<std::string> decay_sets, wave_sets, spotchecks;
   double decay_end = 5.0, wave_end = 12.0, H = 0.1, T = 2.0;
   std::string gauge = "eta_5", paddle = "paddle", body = "float";
-  int periods = 3, threads = 1, decay_extrema = 3;
+  int periods = 3, threads = 1, decay_extrema = 3, jobs = 1;
   std::string out = "out/accuracy", runs, doc;
   bool no_run = false, skip_sph = false;
+  ExecutorOptions executor;
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -108,19 +109,21 @@ std::string dp_tag(double dp) {
   return fmt::format("dp{:g}", dp);
 }
 
-RunRecord obtain(const StudyOptions& o, const std::string& runs, const std::string& name,
-                 const std::string& scene, const std::vector<std::string>& edits, double dp,
-                 Level& level) {
+// The run `name` of the study: its scene file (written when it changed) and folder.
+calibration::RunRequest study_run(const std::string& runs, const std::string& name,
+                                  const std::string& scene, const std::vector<std::string>& edits) {
   const std::string file = (fs::path(runs) / "scenes" / (name + ".toml")).string();
   calibration::write_if_changed(file, calibration::edited_scene_text(scene, edits));
-  const RunRecord rec =
-      calibration::obtain_run("'" + name + "'", file, (fs::path(runs) / name).string(), dp, false,
-                              o.no_run ? calibration::RunLauncher{} : sph_launcher(o.threads),
-                              wec::version_string(), std::cout, &level.reused);
-  level.dp = dp;
-  level.wall = rec.wall_seconds;
-  level.rate = rec.particle_steps_per_second;
-  return rec;
+  return {"'" + name + "'", file, (fs::path(runs) / name).string()};
+}
+
+Level level_of(const calibration::RunOutcome& run, double dp) {
+  Level l;
+  l.dp = dp;
+  l.wall = run.record.wall_seconds;
+  l.rate = run.record.particle_steps_per_second;
+  l.reused = run.reused;
+  return l;
 }
 
 struct FidelityRow {
@@ -222,12 +225,30 @@ int study_accuracy(const StudyOptions& o) {
   std::vector<Level> decay, wave;
   if (!o.skip_sph) {
     // ---- (a) resolution: free-decay period and wave height at the float ----
+    // every run first (side by side, or one Slurm job array), then the analysis; each scene
+    // sets its domain.dp, so a run whose scene matches has that dp
+    const toml::table wave_scene = toml::parse_file(o.wave_scene);
+    std::vector<calibration::RunRequest> requests;
     for (double dp : dps) {
       std::vector<std::string> e = o.decay_sets;
       e.push_back(fmt::format("domain.dp={:g}", dp));
       e.push_back(fmt::format("time.end={:g}", o.decay_end));
-      Level l;
-      const RunRecord rec = obtain(o, runs, "decay_" + dp_tag(dp), o.decay_scene, e, dp, l);
+      requests.push_back(study_run(runs, "decay_" + dp_tag(dp), o.decay_scene, e));
+    }
+    for (double dp : dps) {
+      std::vector<std::string> e = o.wave_sets;
+      e.push_back(fmt::format("domain.dp={:g}", dp));
+      for (auto& m : wave_maker_edits(wave_scene, o.paddle, o.H, o.T)) e.push_back(m);
+      e.push_back(fmt::format("time.end={:g}", o.wave_end));
+      requests.push_back(study_run(runs, "wave_" + dp_tag(dp), o.wave_scene, e));
+    }
+    const auto description = std::make_shared<std::string>();
+    const auto made = batch_runner(o.executor, o.no_run, o.jobs, o.threads, "study", description)(
+        requests, 0.0, false, wec::version_string(), std::cout);
+    for (std::size_t k = 0; k < dps.size(); ++k) {
+      const double dp = dps[k];
+      const RunRecord& rec = made[k].record;
+      Level l = level_of(made[k], dp);
       calibration::DecayRecord d{"decay_" + dp_tag(dp), rec.time, rec.channel(o.body + ".theta")};
       calibration::FreeDecayOptions fo;
       fo.simulator = body.decay_simulator_for(0.0);  // with body.hydrostatic_moment: geometry only
@@ -251,14 +272,10 @@ int study_accuracy(const StudyOptions& o) {
       decay.push_back(l);
       fmt::print("  decay dp {:g} m: damped period {:.4f} s\n", dp, l.value);
     }
-    const toml::table wave_scene = toml::parse_file(o.wave_scene);
-    for (double dp : dps) {
-      std::vector<std::string> e = o.wave_sets;
-      e.push_back(fmt::format("domain.dp={:g}", dp));
-      for (auto& m : wave_maker_edits(wave_scene, o.paddle, o.H, o.T)) e.push_back(m);
-      e.push_back(fmt::format("time.end={:g}", o.wave_end));
-      Level l;
-      const RunRecord rec = obtain(o, runs, "wave_" + dp_tag(dp), o.wave_scene, e, dp, l);
+    for (std::size_t k = 0; k < dps.size(); ++k) {
+      const double dp = dps[k];
+      const RunRecord& rec = made[dps.size() + k].record;
+      Level l = level_of(made[dps.size() + k], dp);
       const auto w = calibration::measure_wave_height(
           rec, o.gauge, o.T, std::max(rec.time.front(), rec.time.back() - o.periods * o.T),
           rec.time.back());
@@ -407,10 +424,17 @@ void register_study_commands(CLI::App& app) {
   c->add_option("--doc", o->doc, "also write the markdown here (e.g. docs/ACCURACY.md)");
   c->add_option("--threads", o->threads, "threads per SPH run")->capture_default_str();
   c->add_flag("--no-run", o->no_run, "use only existing runs");
+  c->add_option("--jobs", o->jobs, "SPH runs made side by side, each its own process")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
   c->add_flag("--skip-sph", o->skip_sph, "only the ROM fidelity part (b)");
+  add_executor_options(c, o->executor);
   c->callback([o] {
+    check_executor(o->executor, "study accuracy");
     try {
       study_accuracy(*o);
+    } catch (const calibration::RunsQueued& e) {
+      std::cout << "wec study accuracy: " << e.what() << "\n";
     } catch (const input::InputError& e) {
       std::cerr << "wec study accuracy: " << e.what() << "\n";
       throw CLI::RuntimeError(2);

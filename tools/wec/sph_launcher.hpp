@@ -8,7 +8,6 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -29,19 +28,6 @@ inline std::string own_executable() {
   const std::string deleted = " (deleted)";
   if (p.size() > deleted.size() && p.ends_with(deleted)) p.resize(p.size() - deleted.size());
   return p;
-}
-
-// The last `n` lines of a text file (empty when it cannot be read).
-inline std::string last_lines(const std::string& file, std::size_t n) {
-  std::ifstream in(file);
-  std::deque<std::string> lines;
-  for (std::string line; std::getline(in, line);) {
-    lines.push_back(line);
-    if (lines.size() > n) lines.pop_front();
-  }
-  std::string out;
-  for (const auto& l : lines) out += "\n    " + l;
-  return out;
 }
 
 // Throws CalibrationError when the run fails.
@@ -75,10 +61,10 @@ inline calibration::RunLauncher sph_launcher(int threads) {
     int status = 0;
     waitpid(pid, &status, 0);
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-      throw calibration::CalibrationError(
-          fmt::format("SPH run 'wec run {} {} {}' failed (status {}); the end of {}:{}", scene,
-                      resume ? "--resume" : "--out", out,
-                      WIFEXITED(status) ? WEXITSTATUS(status) : -1, log, last_lines(log, 5)));
+      throw calibration::CalibrationError(fmt::format(
+          "SPH run 'wec run {} {} {}' failed (status {}); the end of {}:{}", scene,
+          resume ? "--resume" : "--out", out, WIFEXITED(status) ? WEXITSTATUS(status) : -1, log,
+          calibration::last_lines(log, 5)));
   };
 }
 

@@ -1,0 +1,173 @@
+// The Slurm executor without a Slurm (quick suite): `--executor slurm` where sbatch is not on
+// PATH is one line and exit 2; the job array's task script, run by hand as Slurm would run task
+// 0, makes the same run.h5 as a local `wec run` and continues a run from its checkpoint; a plan
+// error stops the executor before it asks Slurm anything. Against a real Slurm:
+// tests/validation/test_slurm_calibration.cpp.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "calibration/calibration_error.hpp"
+#include "calibration/run_record.hpp"
+#include "calibration/scene_edit.hpp"
+#include "calibration/slurm_executor.hpp"
+#include "tests/calibration/cli_helpers.hpp"
+#include "tests/sph/io/temp_dir.hpp"
+
+using namespace wec::calibration;
+using wec::calibration::clitest::read;
+using wec::calibration::clitest::run_wec;
+using wec::sph::io::testing::TempDir;
+
+namespace {
+
+// Lines of a text, without the trailing empty one.
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+// A still-water scene of a few hundred particles and 0.06 s: a run of a second.
+std::string tiny_scene(const TempDir& dir, const std::string& name) {
+  const std::string file = dir.file(name + ".toml");
+  write_if_changed(file, edited_scene_text(WECSPH_SOURCE_DIR "/cases/still_water_2d.toml",
+                                           {"domain.dp=0.03", "time.end=0.06"}));
+  return file;
+}
+
+int run_shell(const std::string& cmd) {
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+}  // namespace
+
+TEST(SlurmExecutor, WithoutSlurmEveryCommandSaysSoInOneLineAndExits2) {
+  TempDir dir("slurm_missing");
+  const std::string src = WECSPH_SOURCE_DIR;
+  const std::string empty_path = "PATH=" + dir.str() + " ";  // an empty folder: no sbatch
+  const std::string log = dir.file("out.txt");
+  const std::string commands[] = {
+      "calibrate " + src + "/cases/wavestar_2d_coarse.plan.toml --executor slurm",
+      "spotcheck " + src + "/cases/wavestar_2d_coarse.sph.toml --scene " + src +
+          "/cases/wavestar_pto_relax_2d.toml --executor slurm --out " + dir.file("sc"),
+      "study accuracy --executor slurm --out " + dir.file("st"),
+  };
+  for (const auto& c : commands) {
+    const int rc =
+        std::system((empty_path + WECSPH_WEC_EXE + " " + c + " > " + log + " 2>&1").c_str());
+    ASSERT_TRUE(WIFEXITED(rc)) << c;
+    EXPECT_EQ(WEXITSTATUS(rc), 2) << c << "\n" << read(log);
+    const auto lines = lines_of(read(log));
+    ASSERT_EQ(lines.size(), 1u) << c << "\n" << read(log);
+    EXPECT_NE(lines[0].find("--executor slurm: 'sbatch' is not on PATH"), std::string::npos)
+        << lines[0];
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir.file("sc")));  // nothing was started
+  // the Slurm options without the executor are refused the same way
+  EXPECT_EQ(run_wec("calibrate " + src + "/cases/wavestar_2d_coarse.plan.toml --no-wait", log), 2);
+  EXPECT_EQ(lines_of(read(log)).size(), 1u) << read(log);
+
+  const char* old = std::getenv("PATH");
+  const std::string saved = old ? old : "";
+  setenv("PATH", dir.str().c_str(), 1);
+  EXPECT_EQ(missing_slurm_command(), "sbatch");
+  setenv("PATH", saved.c_str(), 1);
+}
+
+// Task 0 of the job array, run as Slurm runs it (bash, SLURM_* variables), is the local
+// `wec run SCENE --out DIR --threads N`: the same run.h5 series; a folder with a checkpoint is
+// continued from it, as a task resubmitted after its time limit is.
+TEST(SlurmExecutor, ATaskOfTheJobArrayIsTheLocalRunAndContinuesFromACheckpoint) {
+  TempDir dir("slurm_task");
+  const std::string scene = tiny_scene(dir, "still");
+  SlurmOptions o;
+  o.wec = WECSPH_WEC_EXE;
+  o.cpus_per_task = 1;
+  const std::vector<RunRequest> tasks{{"'a'", scene, dir.file("runs/a")},
+                                      {"'b'", scene, dir.file("runs/b")}};
+  const std::string script = dir.file("array.sh");
+  std::ofstream(script) << job_array_script(tasks, o, dir.file("runs/slurm"));
+  ASSERT_EQ(run_shell("bash -n " + script), 0) << read(script);
+  auto task = [&](int id) {
+    return run_shell("SLURM_ARRAY_JOB_ID=7 SLURM_ARRAY_TASK_ID=" + std::to_string(id) +
+                     " SLURM_CPUS_PER_TASK=1 bash " + script);
+  };
+  ASSERT_EQ(task(0), 0) << read(dir.file("runs/a/run.log"));
+  const std::string local_log = dir.file("local.txt");
+  ASSERT_EQ(run_wec("run " + scene + " --out " + dir.file("local") + " --threads 1", local_log), 0)
+      << read(local_log);
+  const RunRecord by_task = read_run_record(dir.file("runs/a"));
+  const RunRecord local = read_run_record(dir.file("local"));
+  EXPECT_TRUE(by_task.finished());
+  EXPECT_EQ(by_task.scene, local.scene);
+  EXPECT_EQ(by_task.version, local.version);
+  EXPECT_EQ(by_task.threads, 1.0);
+  EXPECT_EQ(by_task.time, local.time);
+  ASSERT_FALSE(local.series.empty());
+  EXPECT_EQ(by_task.series, local.series);
+  const std::string log_a = read(dir.file("runs/a/run.log"));
+  EXPECT_NE(log_a.find("== Slurm task 7_0"), std::string::npos) << log_a;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("runs/b")));  // task 0 made only its own run
+
+  // run b made to half its end time (its checkpoint, as a task stopped at its time limit leaves
+  // one), then its task: it continues to the scene's end, and the series are the local run's
+  const std::string half = dir.file("half.txt");
+  ASSERT_EQ(
+      run_wec("run " + scene + " --out " + dir.file("runs/b") + " --threads 1 --end-time 0.03",
+              half),
+      0)
+      << read(half);
+  ASSERT_TRUE(std::filesystem::exists(dir.file("runs/b/checkpoint.h5")));
+  ASSERT_EQ(task(1), 0) << read(dir.file("runs/b/run.log"));
+  const RunRecord resumed = read_run_record(dir.file("runs/b"));
+  EXPECT_TRUE(resumed.finished());
+  EXPECT_NE(read(dir.file("runs/b/run.log")).find("from t = 0.03"), std::string::npos)
+      << read(dir.file("runs/b/run.log"));
+  EXPECT_EQ(resumed.time, local.time);
+  EXPECT_EQ(resumed.series, local.series);
+}
+
+// A run that cannot be reused stops the executor before it asks Slurm anything (no sbatch on
+// PATH here: reaching it would be a different error).
+TEST(SlurmExecutor, AMismatchedRunStopsItBeforeAnySubmission) {
+  TempDir dir("slurm_mismatch");
+  const std::string scene = tiny_scene(dir, "still");
+  const std::string other = dir.file("other.toml");
+  write_if_changed(other, edited_scene_text(scene, {"time.end=0.03"}));
+  const std::string log = dir.file("run.txt");
+  ASSERT_EQ(run_wec("run " + other + " --out " + dir.file("runs/a") + " --threads 1", log), 0)
+      << read(log);
+  const char* old = std::getenv("PATH");
+  const std::string saved = old ? old : "";
+  setenv("PATH", dir.str().c_str(), 1);
+  SlurmOptions o;
+  o.wec = WECSPH_WEC_EXE;
+  std::ostringstream out;
+  const std::vector<RunRequest> requests{{"'b'", scene, dir.file("runs/b")},
+                                         {"'a'", scene, dir.file("runs/a")}};
+  std::string message;
+  try {
+    obtain_runs_slurm(requests, 0.0, false, o, read_run_record(dir.file("runs/a")).version, out);
+  } catch (const CalibrationError& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find("run 'a'"), std::string::npos) << message;
+  EXPECT_NE(message.find("cannot be reused"), std::string::npos) << message;
+  // with the mismatch gone, the executor goes on to sbatch, which is not there
+  std::filesystem::remove_all(dir.file("runs/a"));
+  message.clear();
+  try {
+    obtain_runs_slurm(requests, 0.0, false, o, "any", out);
+  } catch (const CalibrationError& e) {
+    message = e.what();
+  }
+  setenv("PATH", saved.c_str(), 1);
+  EXPECT_NE(message.find("sbatch failed"), std::string::npos) << message;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("runs/b/slurm_task")));  // nothing recorded
+}
