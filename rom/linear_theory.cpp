@@ -16,6 +16,7 @@ LinearCoefficients linearise(const Device& d, double omega) {
   c.added_inertia = d.hydro.added_inertia_at(omega);
   c.damping = d.hydro.damping_at(omega);
   c.stiffness = hs.stiffness(c.theta_eq) + d.hydro.added_stiffness + d.pto.stiffness;
+  c.pto_stiffness = d.pto.stiffness;
   c.lever = d.pto.kind == PtoKind::Rotary ? 1.0 : d.geometry.pto_lever(c.theta_eq);
   c.excitation_amplitude = d.hydro.excitation_amplitude_at(omega);
   c.excitation_phase = d.hydro.excitation_phase_at(omega);
@@ -35,6 +36,18 @@ double linear_optimal_damping(const LinearCoefficients& c) {
   const double w = c.omega;
   const double x = c.stiffness / w - w * (c.inertia + c.added_inertia);
   return std::sqrt(c.damping * c.damping + x * x) / (c.lever * c.lever);
+}
+
+LinearCoefficients with_pto_stiffness(LinearCoefficients c, double K_pto) {
+  c.stiffness += K_pto - c.pto_stiffness;
+  c.pto_stiffness = K_pto;
+  return c;
+}
+
+LinearReactiveOptimum linear_reactive_optimum(const LinearCoefficients& c) {
+  const double w = c.omega;
+  return {c.damping / (c.lever * c.lever),
+          w * w * (c.inertia + c.added_inertia) - (c.stiffness - c.pto_stiffness)};
 }
 
 }  // namespace wec::rom

@@ -12,7 +12,8 @@ struct LinearCoefficients {
   double inertia;               // I about the hinge, kg·m²
   double added_inertia;         // I_a(ω)
   double damping;               // B(ω), N·m·s/rad
-  double stiffness;             // K_hs(θ_eq) + K_pto, N·m/rad
+  double stiffness;             // K_hs(θ_eq) + ΔK + K_pto, N·m/rad
+  double pto_stiffness;         // the K_pto inside `stiffness` (the device file's), N·m/rad
   double lever;                 // r(θ_eq), m/rad (1 for a rotary PTO)
   double excitation_amplitude;  // |X(ω)|, N·m/m
   double excitation_phase;      // arg X(ω), rad
@@ -20,6 +21,8 @@ struct LinearCoefficients {
 };
 
 LinearCoefficients linearise(const Device& device, double omega);
+// The same coefficients with the PTO spring K_pto in place of the device file's.
+LinearCoefficients with_pto_stiffness(LinearCoefficients c, double K_pto);
 
 struct LinearResponse {
   double amplitude;  // of φ, rad
@@ -31,5 +34,12 @@ struct LinearResponse {
 LinearResponse linear_response(const LinearCoefficients& c, double wave_amplitude, double C);
 // C_opt = sqrt(B² + (K/ω − ω(I + I_a))²) / r², in the PTO's units.
 double linear_optimal_damping(const LinearCoefficients& c);
+// Reactive (complex-conjugate) control of the linear model: the PTO spring cancels the
+// reactance, K_pto = ω²(I + I_a) − (K − K_pto), and the damper matches the radiation, C r² = B;
+// mean power |X a|² / (8 B).
+struct LinearReactiveOptimum {
+  double C, K_pto;
+};
+LinearReactiveOptimum linear_reactive_optimum(const LinearCoefficients& c);
 
 }  // namespace wec::rom

@@ -1,5 +1,6 @@
 #include "rom/pitch_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace wec::rom {
@@ -102,6 +103,7 @@ bool PitchModel::rhs(double t, const double* y, double* dydt) const {
   acc[kPtoWork] = m.pto_damping * w;
   acc[kRadiationWork] = m.radiation * w;
   acc[kViscousWork] = m.viscous * w;
+  acc[kPtoSupplied] = std::max(0.0, -(m.pto_damping - m.pto_spring) * w);
   acc[kFourierCos] = (theta - theta_eq_) * std::cos(wr * t);
   acc[kFourierSin] = (theta - theta_eq_) * std::sin(wr * t);
   return std::isfinite(dydt[1]);

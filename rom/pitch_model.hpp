@@ -33,6 +33,7 @@ class PitchModel : public OdeSystem {
     kPtoWork,
     kRadiationWork,
     kViscousWork,
+    kPtoSupplied,  // ∫ max(0, −M_pto θ') dt: the work the PTO puts into the float
     kFourierCos,
     kFourierSin,
     kAccumulators
@@ -44,6 +45,8 @@ class PitchModel : public OdeSystem {
 
   void set_damping(double C) { C_ = C; }  // PTO coefficient in the PTO's units
   double damping() const { return C_; }
+  void set_pto_stiffness(double K_pto) { pto_.set_stiffness(K_pto); }  // N·m/rad about θ_eq
+  double pto_stiffness() const { return pto_.spec().stiffness; }
 
   std::size_t size() const override { return dynamic_states_ + kAccumulators; }
   bool rhs(double t, const double* y, double* dydt) const override;
@@ -52,6 +55,8 @@ class PitchModel : public OdeSystem {
   std::vector<double> initial_state() const;  // at rest at θ_eq, accumulators zero
   Moments moments(double t, const double* y) const;
   double absorbed_power(const double* y) const;  // C r(θ)² θ'²
+  double pto_force(const double* y) const { return pto_.force(y[0], y[1], C_); }
+  double pto_stroke(const double* y) const { return pto_.stroke(y[0]); }
   std::size_t accumulator(Accumulator a) const { return dynamic_states_ + a; }
 
   double theta_eq() const { return theta_eq_; }

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "rom/frequency_domain.hpp"
 #include "sph/input/parameter_dictionary.hpp"
 
 namespace wec::rom {
@@ -34,6 +35,8 @@ Simulation simulate(const PitchModel& model, const Schedule& s, const Tolerances
   const long n = static_cast<long>(std::ceil(s.t_end / dt - 1e-9));
   bool started = s.average_from <= 0;
   if (started) at_start = y0;
+  double sum_phi2 = 0, sum_f2 = 0, sum_x2 = 0;
+  long samples = 0;
   for (long i = 1; i <= n; ++i) {
     double next = std::min(s.t_end, static_cast<double>(i) * dt);
     if (!started && next >= s.average_from) {
@@ -46,8 +49,16 @@ Simulation simulate(const PitchModel& model, const Schedule& s, const Tolerances
     t = next;
     if (s.record) record(t);
     if (started) {
-      out.theta_min = std::min(out.theta_min, cv.state()[0]);
-      out.theta_max = std::max(out.theta_max, cv.state()[0]);
+      const double* y = cv.state().data();
+      out.theta_min = std::min(out.theta_min, y[0]);
+      out.theta_max = std::max(out.theta_max, y[0]);
+      const double f = model.pto_force(y), x = model.pto_stroke(y), phi = y[0] - model.theta_eq();
+      out.force_max = std::max(out.force_max, std::abs(f));
+      out.stroke_max = std::max(out.stroke_max, std::abs(x));
+      sum_phi2 += phi * phi;
+      sum_f2 += f * f;
+      sum_x2 += x * x;
+      ++samples;
     }
   }
   const auto y = cv.state();
@@ -62,6 +73,12 @@ Simulation simulate(const PitchModel& model, const Schedule& s, const Tolerances
   out.excitation_power = mean(PitchModel::kExcitationWork);
   out.radiated_power = mean(PitchModel::kRadiationWork);
   out.viscous_power = mean(PitchModel::kViscousWork);
+  out.supplied_power = mean(PitchModel::kPtoSupplied);
+  if (samples > 0) {
+    out.pitch_rms = std::sqrt(sum_phi2 / static_cast<double>(samples));
+    out.force_rms = std::sqrt(sum_f2 / static_cast<double>(samples));
+    out.stroke_rms = std::sqrt(sum_x2 / static_cast<double>(samples));
+  }
   const double c = 2 * mean(PitchModel::kFourierCos);    // A cos p
   const double sn = -2 * mean(PitchModel::kFourierSin);  // A sin p
   out.amplitude = std::hypot(c, sn);
@@ -119,6 +136,34 @@ void check_wave(double H, double T, const Device& device, bool allow, const char
 }
 }  // namespace
 
+bool uses_frequency_domain(const Device& device, const Fidelity& f, bool time_domain) {
+  return !time_domain && !f.nonlinear_hydrostatics && !f.radiation_memory &&
+         !f.nonlinear_froude_krylov && device.hydro.quadratic_damping == 0.0;
+}
+
+namespace {
+ControlResponse regular_response(const Simulation& s, double theta_eq) {
+  ControlResponse r;
+  r.mean_power = s.mean_power;
+  r.supplied_power = s.supplied_power;
+  r.pitch_up = s.theta_max - theta_eq;
+  r.pitch_down = theta_eq - s.theta_min;
+  r.force = s.force_max;
+  r.stroke = s.stroke_max;
+  return r;
+}
+
+ControlResponse irregular_response(const Simulation& s) {
+  ControlResponse r;
+  r.mean_power = s.mean_power;
+  r.supplied_power = s.supplied_power;
+  r.pitch_up = r.pitch_down = 2 * s.pitch_rms;
+  r.force = 2 * s.force_rms;
+  r.stroke = 2 * s.stroke_rms;
+  return r;
+}
+}  // namespace
+
 RegularPowerProblem::RegularPowerProblem(const Device& device, const Fidelity& fidelity, double H,
                                          double T, const RegularOptions& options,
                                          std::shared_ptr<const RadiationStateSpace> memory)
@@ -135,6 +180,7 @@ RegularPowerProblem::RegularPowerProblem(const Device& device, const Fidelity& f
   schedule_.record = options.record;
   tol_ = options.tol;
   if (tol_.max_step <= 0) tol_.max_step = T / 10;
+  frequency_domain_ = uses_frequency_domain(device, fidelity, options.time_domain);
 }
 
 Schedule RegularPowerProblem::schedule(double C) const {
@@ -153,10 +199,22 @@ Schedule RegularPowerProblem::schedule(double C) const {
 }
 
 Simulation RegularPowerProblem::run(double C) const {
+  return run(Control{C, device_.pto.stiffness});
+}
+
+Simulation RegularPowerProblem::run(const Control& u) const {
   ++evaluations_;
   PitchModel& m = *model_;
-  m.set_damping(C);
-  return simulate(m, schedule(C), tol_);
+  m.set_damping(u.C);
+  m.set_pto_stiffness(u.K_pto);
+  return simulate(m, schedule(u.C), tol_);
+}
+
+ControlResponse RegularPowerProblem::evaluate(const Control& u) const {
+  if (!frequency_domain_) return regular_response(run(u), model_->theta_eq());
+  ++evaluations_;
+  return frequency_domain_response(linear_, model_->excitation().moment_harmonics(), Sea::Regular,
+                                   u);
 }
 
 CaptureWidth RegularPowerProblem::capture_width(double P) const {
@@ -166,7 +224,12 @@ CaptureWidth RegularPowerProblem::capture_width(double P) const {
 IrregularPowerProblem::IrregularPowerProblem(const Device& device, const Fidelity& fidelity,
                                              double Hs, double Tp, const IrregularOptions& o,
                                              std::shared_ptr<const RadiationStateSpace> memory)
-    : device_(device), Hs_(Hs), Tp_(Tp) {
+    : device_(device),
+      fidelity_(fidelity),
+      Hs_(Hs),
+      Tp_(Tp),
+      options_(o),
+      memory_(std::move(memory)) {
   check_wave(Hs, Tp, device, o.allow_breaking, "--Hs", "--Tp");
   if (!(o.record_periods >= 1) || !(o.ramp_periods >= 0))
     throw input::InputError("irregular record: record_periods must be >= 1, ramp_periods >= 0");
@@ -180,28 +243,76 @@ IrregularPowerProblem::IrregularPowerProblem(const Device& device, const Fidelit
       waves::irregular_sea(Hs, Tp, o.gamma, device.water.depth, n, o.seed, device.water.gravity);
   const double wp = 2 * std::numbers::pi / Tp;
   linear_ = linearise(device, wp);
-  Excitation e = Excitation::irregular(device.hydro, components_, device.geometry.sphere_centre.x(),
-                                       o.ramp_periods * Tp);
+  excitation_ = Excitation::irregular(device.hydro, components_, device.geometry.sphere_centre.x(),
+                                      o.ramp_periods * Tp);
+  representative_ = linearise(device, excitation_.representative_omega());
   // grid for the highest component (4 ωp): ω dt = 0.25, cubic error < 1e-3 of that (tiny)
   // component, < 1e-5 near the peak
-  e.tabulate(total + Tp, 0.25 / (waves::irregular_band_high * wp));
-  model_ = std::make_unique<PitchModel>(device, fidelity, std::move(e), std::move(memory));
+  tabulate_to_ = total + Tp;
+  tabulate_dt_ = 0.25 / (waves::irregular_band_high * wp);
   schedule_.average_from = o.ramp_periods * Tp;
   schedule_.t_end = total;
   schedule_.check_dt = Tp / std::max(1, o.samples_per_period);
   schedule_.record = o.record;
   tol_ = o.tol;
   if (tol_.max_step <= 0) tol_.max_step = Tp / 10;
+  frequency_domain_ = uses_frequency_domain(device, fidelity, o.time_domain);
+  if (!frequency_domain_) model();  // build (and tabulate) now, as the problem is shared
+}
+
+const PitchModel& IrregularPowerProblem::model() const {
+  if (!model_) {
+    Excitation e = excitation_;
+    e.tabulate(tabulate_to_, tabulate_dt_);
+    model_ = std::make_unique<PitchModel>(device_, fidelity_, std::move(e), memory_);
+  }
+  return *model_;
 }
 
 Simulation IrregularPowerProblem::run(double C) const {
+  return run(Control{C, device_.pto.stiffness});
+}
+
+Simulation IrregularPowerProblem::run(const Control& u) const {
+  model();
   ++evaluations_;
-  model_->set_damping(C);
+  model_->set_damping(u.C);
+  model_->set_pto_stiffness(u.K_pto);
   return simulate(*model_, schedule_, tol_);
+}
+
+ControlResponse IrregularPowerProblem::evaluate(const Control& u) const {
+  if (!frequency_domain_) return irregular_response(run(u));
+  ++evaluations_;
+  return frequency_domain_response(representative_, excitation_.moment_harmonics(), Sea::Irregular,
+                                   u);
 }
 
 CaptureWidth IrregularPowerProblem::capture_width(double P) const {
   return capture_width_irregular(P, device_.diameter(), components_, device_.water);
+}
+
+namespace {
+template <class Problem, class Options>
+void seed(const Problem& p, ControlOptions& co, Options o, double H, double T) {
+  if (co.kind != ControlKind::DampingStiffness || p.frequency_domain()) return;
+  Device d = p.device();
+  d.hydro.quadratic_damping = 0.0;
+  o.time_domain = false;
+  o.record = false;
+  const Problem fd(d, Fidelity::parse("linear"), H, T, o);
+  const ControlOptimum s = optimise_control([&](const Control& u) { return fd.evaluate(u); }, co);
+  co.start = s.u;
+  co.coarse_scan = false;
+}
+}  // namespace
+
+void seed_from_frequency_domain(const RegularPowerProblem& p, ControlOptions& co) {
+  seed(p, co, p.options(), p.H(), p.T());
+}
+
+void seed_from_frequency_domain(const IrregularPowerProblem& p, ControlOptions& co) {
+  seed(p, co, p.options(), p.Hs(), p.Tp());
 }
 
 }  // namespace wec::rom

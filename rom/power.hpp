@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "rom/control.hpp"
 #include "rom/cvode_integrator.hpp"
 #include "rom/device_file.hpp"
 #include "rom/fidelity.hpp"
@@ -31,11 +32,16 @@ struct Simulation {
   double excitation_power = 0;  // work done by the waves (excitation + nonlinear FK), W
   double radiated_power = 0;    // W
   double viscous_power = 0;     // W
+  double supplied_power = 0;    // mean of max(0, −M_pto θ'): what the PTO puts in, W
   double amplitude = 0;         // first harmonic of θ − θ_eq at the representative ω, rad
   double phase = 0;             // rad, relative to η = a cos ωt at the float
   double theta_min = 0, theta_max = 0;  // over the averaging window, rad
-  double average_from = 0;              // start of the averaging window, s
-  double duration = 0;                  // averaging window, s
+  // at the check_dt samples of the averaging window: largest |PTO force| (N, rotary N·m) and
+  // |stroke| (m, rotary rad), RMS of θ − θ_eq, of the force and of the stroke
+  double force_max = 0, stroke_max = 0;
+  double pitch_rms = 0, force_rms = 0, stroke_rms = 0;
+  double average_from = 0;  // start of the averaging window, s
+  double duration = 0;      // averaging window, s
   long steps = 0;
   TimeSeries series;
 };
@@ -66,7 +72,12 @@ struct RegularOptions {
   bool allow_breaking = false;
   bool record = false;
   int samples_per_period = 50;
+  bool time_domain = false;  // integrate even where the frequency-domain level applies
 };
+
+// Whether a model level is answered in the frequency domain (rom/frequency_domain.hpp): the
+// `linear` level alone, without quadratic damping, unless the time domain is asked for.
+bool uses_frequency_domain(const Device& device, const Fidelity& fidelity, bool time_domain);
 
 // A device in one regular wave: mean power for any C, counting evaluations.
 class RegularPowerProblem {
@@ -76,11 +87,18 @@ class RegularPowerProblem {
   RegularPowerProblem(const Device& device, const Fidelity& fidelity, double H, double T,
                       const RegularOptions& options = {},
                       std::shared_ptr<const RadiationStateSpace> memory = nullptr);
+  // Time-domain integration (whatever the level), with the device file's PTO spring or u's.
   Simulation run(double C) const;
+  Simulation run(const Control& u) const;
   Schedule schedule(double C) const;  // the transient grows as C (the damping) falls
-  double power(double C) const { return run(C).mean_power; }
+  // One evaluation at the problem's level: frequency domain where it applies, else run(u).
+  ControlResponse evaluate(const Control& u) const;
+  double power(double C) const { return evaluate({C, device_.pto.stiffness}).mean_power; }
+  bool frequency_domain() const { return frequency_domain_; }
   CaptureWidth capture_width(double P) const;
   const LinearCoefficients& linear() const { return linear_; }
+  const Device& device() const { return device_; }
+  const RegularOptions& options() const { return options_; }
   double H() const { return H_; }
   double T() const { return T_; }
   long evaluations() const { return evaluations_; }
@@ -94,6 +112,7 @@ class RegularPowerProblem {
   std::unique_ptr<PitchModel> model_;
   Schedule schedule_;
   Tolerances tol_;
+  bool frequency_domain_ = false;
   mutable long evaluations_ = 0;
 };
 
@@ -107,6 +126,7 @@ struct IrregularOptions {
   bool allow_breaking = false;  // checked at (Hs, Tp) like a regular wave of height Hs
   bool record = false;
   int samples_per_period = 20;
+  bool time_domain = false;  // integrate even where the frequency-domain level applies
 };
 
 // A device in an irregular sea (JONSWAP / Pierson–Moskowitz): mean power over the record.
@@ -115,25 +135,46 @@ class IrregularPowerProblem {
   IrregularPowerProblem(const Device& device, const Fidelity& fidelity, double Hs, double Tp,
                         const IrregularOptions& options = {},
                         std::shared_ptr<const RadiationStateSpace> memory = nullptr);
+  // Time-domain integration over the record (the model is built, and the excitation
+  // tabulated, on the first call).
   Simulation run(double C) const;
-  double power(double C) const { return run(C).mean_power; }
+  Simulation run(const Control& u) const;
+  ControlResponse evaluate(const Control& u) const;  // frequency domain where it applies
+  double power(double C) const { return evaluate({C, device_.pto.stiffness}).mean_power; }
+  bool frequency_domain() const { return frequency_domain_; }
   CaptureWidth capture_width(double P) const;
   const LinearCoefficients& linear() const { return linear_; }  // at the peak frequency
   const std::vector<waves::WaveComponent>& components() const { return components_; }
+  const Device& device() const { return device_; }
+  const IrregularOptions& options() const { return options_; }
   double Hs() const { return Hs_; }
   double Tp() const { return Tp_; }
   long evaluations() const { return evaluations_; }
-  const PitchModel& model() const { return *model_; }
+  const PitchModel& model() const;
 
  private:
   Device device_;
+  Fidelity fidelity_;
   double Hs_, Tp_;
   std::vector<waves::WaveComponent> components_;
   LinearCoefficients linear_;
-  std::unique_ptr<PitchModel> model_;
+  IrregularOptions options_;
+  LinearCoefficients representative_;  // at the excitation's representative ω (I_a, B)
+  Excitation excitation_;              // not tabulated: the model's copy is
+  std::shared_ptr<const RadiationStateSpace> memory_;
+  double tabulate_to_ = 0, tabulate_dt_ = 0;
+  mutable std::unique_ptr<PitchModel> model_;
   Schedule schedule_;
   Tolerances tol_;
+  bool frequency_domain_ = false;
   mutable long evaluations_ = 0;
 };
+
+// damping+stiffness at a time-domain level: the coarse grid (hundreds of integrations) is
+// replaced by the frequency-domain optimum of the same wave at the `linear` level (B_q dropped;
+// the same bounds and limits), refined locally (co.coarse_scan = false, co.start = that optimum).
+// Nothing changes for damping alone or a frequency-domain problem.
+void seed_from_frequency_domain(const RegularPowerProblem& p, ControlOptions& co);
+void seed_from_frequency_domain(const IrregularPowerProblem& p, ControlOptions& co);
 
 }  // namespace wec::rom

@@ -27,6 +27,9 @@ PowerMatrix power_matrix(const Device& device, const Fidelity& fidelity,
   m.cwr_deep.assign(n, nan);
   m.cwr_finite.assign(n, nan);
   m.incident_deep.assign(n, nan);
+  m.K_pto.assign(n, nan);
+  m.supplied_power.assign(n, nan);
+  m.active.assign(n, "");
   m.note.assign(n, "");
   std::shared_ptr<const RadiationStateSpace> memory;
   if (fidelity.radiation_memory)
@@ -39,24 +42,35 @@ PowerMatrix power_matrix(const Device& device, const Fidelity& fidelity,
     const double Hs = o.Hs[c / nt], Tp = o.Tp[c % nt];
     try {
       const IrregularPowerProblem p(device, fidelity, Hs, Tp, o.irregular, memory);
-      double C = o.C, P = 0;
-      if (o.damping == MatrixDamping::LinearOptimum) C = linear_optimal_damping(p.linear());
+      Control u{o.C, device.pto.stiffness};
+      ControlResponse r;
+      if (o.damping == MatrixDamping::LinearOptimum) u.C = linear_optimal_damping(p.linear());
       if (o.damping == MatrixDamping::Optimise) {
         OptimiseOptions oo;
-        oo.centre = linear_optimal_damping(p.linear());
-        oo.decades = 1.5;
+        oo.decades = o.optimise_decades;
         oo.scan_points = o.optimise_scan_points;
-        const Optimum opt = optimise_damping([&](double x) { return p.power(x); }, oo);
-        C = opt.C_opt;
-        P = opt.P_opt;
+        ControlOptions co = control_options(p.linear(), o.control, oo);
+        co.limits = o.device_limits
+                        ? tighter(o.limits, device_limits(device.pto, p.linear().theta_eq))
+                        : o.limits;
+        seed_from_frequency_domain(p, co);
+        const ControlOptimum opt =
+            optimise_control([&](const Control& x) { return p.evaluate(x); }, co);
+        u = opt.u;
+        r = opt.r;
         evaluations += opt.evaluations;
+        for (const auto& a : opt.active) m.active[c] += (m.active[c].empty() ? "" : "; ") + a;
+        if (!opt.feasible) m.active[c] += " (INFEASIBLE)";
       } else {
-        P = p.power(C);
+        r = p.evaluate(u);
         evaluations += 1;
       }
+      const double P = r.mean_power;
       const CaptureWidth cw = p.capture_width(P);
       m.P[c] = P;
-      m.C[c] = C;
+      m.C[c] = u.C;
+      m.K_pto[c] = u.K_pto;
+      m.supplied_power[c] = r.supplied_power;
       m.cwr_deep[c] = cw.cwr_deep;
       m.cwr_finite[c] = cw.cwr_finite;
       m.incident_deep[c] = cw.incident_deep;

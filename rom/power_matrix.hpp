@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "rom/control.hpp"
 #include "rom/device_file.hpp"
 #include "rom/fidelity.hpp"
 #include "rom/power.hpp"
@@ -13,7 +14,8 @@ namespace wec::rom {
 enum class MatrixDamping {
   Fixed,          // one C for every sea state
   LinearOptimum,  // the closed-form linear optimum at each Tp (regular wave at ωp)
-  Optimise        // NLopt at every sea state (costly: tens of evaluations each)
+  Optimise        // NLopt at every sea state: tens of evaluations each (instant at the
+                  // frequency-domain `linear` level, seconds per sea state when integrated)
 };
 
 struct PowerMatrixOptions {
@@ -22,13 +24,20 @@ struct PowerMatrixOptions {
   double C = 0;  // for Fixed
   IrregularOptions irregular{};
   int optimise_scan_points = 9;
+  double optimise_decades = 1.5;               // bracket half-width about the linear optimum
+  ControlKind control = ControlKind::Damping;  // for Optimise
+  Limits limits{};            // for Optimise, with the device file's (end stops, max force/stroke)
+  bool device_limits = true;  // take the device file's limits too
 };
 
 struct PowerMatrix {
   std::vector<double> Hs, Tp;
   // row-major: [i * Tp.size() + j] for Hs[i], Tp[j]
   std::vector<double> P, C, cwr_deep, cwr_finite, incident_deep;
-  std::vector<std::string> note;  // non-empty: why the cell is empty (e.g. past breaking)
+  std::vector<double> K_pto;           // PTO spring used, N·m/rad
+  std::vector<double> supplied_power;  // mean power the PTO puts into the float, W
+  std::vector<std::string> active;     // Optimise with limits: the limits reached ("; "-joined)
+  std::vector<std::string> note;       // non-empty: why the cell is empty (e.g. past breaking)
   long evaluations = 0;
   double at(std::size_t i, std::size_t j) const { return P[i * Tp.size() + j]; }
 };

@@ -18,6 +18,17 @@ double Pto::lever(double theta) const {
   return geometry_.pto_lever(theta);
 }
 
+double Pto::stroke(double theta) const {
+  if (spec_.kind == PtoKind::Rotary) return theta - theta_eq_;
+  if (linearised_) return lever_eq_ * (theta - theta_eq_);
+  return geometry_.pto_length(theta) - geometry_.pto_length(theta_eq_);
+}
+
+double Pto::force(double theta, double theta_dot, double C) const {
+  const double r = lever(theta);
+  return C * r * theta_dot + spec_.stiffness * (theta - theta_eq_) / r;
+}
+
 double Pto::end_stop_moment(double theta) const {
   if (!spec_.end_stops) return 0.0;
   const auto [lo, hi] = *spec_.end_stops;

@@ -20,6 +20,13 @@ class Pto {
     return C * r * r;
   }
   double spring_moment(double theta) const { return -spec_.stiffness * (theta - theta_eq_); }
+  void set_stiffness(double K_pto) { spec_.stiffness = K_pto; }  // the spring being optimised
+  // Cylinder stroke about θ_eq, m: X_c(θ) − X_c(θ_eq) (r(θ_eq) (θ − θ_eq) when linearised);
+  // rotary: θ − θ_eq, rad.
+  double stroke(double theta) const;
+  // Force of the PTO on the cylinder, N: C v_r + K_pto (θ − θ_eq) / r(θ) (damper plus the
+  // spring's moment carried by the cylinder); rotary: the moment C θ' + K_pto (θ − θ_eq), N·m.
+  double force(double theta, double theta_dot, double C) const;
   double end_stop_moment(double theta) const;  // 0 between the stops
   bool has_end_stops() const { return spec_.end_stops.has_value(); }
   double end_stop_stiffness() const { return stop_k_; }

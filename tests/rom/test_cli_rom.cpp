@@ -85,6 +85,48 @@ TEST_F(CliRom, SweepAndPowerMatrixWriteResultsAndPlot) {
   EXPECT_TRUE(fs::exists(dir_ / "pm" / "power_matrix.png"));
 }
 
+TEST_F(CliRom, ControlWithStiffnessAndLimits) {
+  const std::string dev = (dir_ / "device.toml").string();
+  WecRun r = wec("optimise " + dev +
+                     " --fidelity linear --H 0.25 --T 2.8 --control damping+stiffness "
+                     "--max-pitch 0.1 --out " +
+                     (dir_ / "opt").string(),
+                 dir_);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  for (const char* s : {"frequency domain", "K_pto", "reactive", "active      pitch excursion",
+                        "cobyla(constraints: pitch)"})
+    EXPECT_NE(r.out.find(s), std::string::npos) << s << " missing from:\n" << r.out;
+  const std::string json = slurp(dir_ / "opt" / "optimum.json");
+  for (const char* s : {"\"K_pto\"", "\"supplied_power\"", "\"active_limits\": \"pitch",
+                        "\"control\": \"damping+stiffness\""})
+    EXPECT_NE(json.find(s), std::string::npos) << s << " missing from:\n" << json;
+  // the device file's end stops are a limit too; --ignore-device-limits drops them
+  std::ofstream(dir_ / "stops.toml") << wec::rom::testing::replace_line(
+      wec::rom::testing::synthetic_device_toml(), "stiffness",
+      "stiffness = 0.0\nend_stops = [-0.1, 0.1]\nmax_force = 3000.0");
+  r = wec("optimise " + (dir_ / "stops.toml").string() + " --fidelity linear --H 0.25 --T 2.8",
+          dir_);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.out.find("end stops [-0.1, 0.1]"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("PTO force 3000"), std::string::npos) << r.out;
+  r = wec("optimise " + (dir_ / "stops.toml").string() +
+              " --fidelity linear --H 0.25 --T 2.8 --ignore-device-limits",
+          dir_);
+  EXPECT_NE(r.out.find("limits      none"), std::string::npos) << r.out;
+  r = wec("power-matrix " + dev +
+              " --fidelity linear --Hs 0.1,0.2 --Tp 2.5 --damping optimise --control "
+              "damping+stiffness --max-pitch 0.05 --out " +
+              (dir_ / "pm").string(),
+          dir_);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const std::string csv = slurp(dir_ / "pm" / "power_matrix.csv");
+  EXPECT_NE(csv.find("K_pto,supplied_power,active_limits"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("--max-pitch 0.05 rad"), std::string::npos) << csv;
+  r = wec("power-matrix " + dev + " --Hs 0.1 --Tp 2.5 --control damping+stiffness", dir_);
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("--damping optimise"), std::string::npos) << r.err;
+}
+
 TEST_F(CliRom, BadInputExitsTwoNamingTheKey) {
   std::ofstream(dir_ / "bad.toml") << wec::rom::testing::replace_line(
       wec::rom::testing::synthetic_device_toml(), "mass", "mass = -1.0");

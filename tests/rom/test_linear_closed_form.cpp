@@ -1,5 +1,6 @@
 // The linear model level integrated by CVODE against the closed-form frequency response, and
-// NLopt's optimum against C_opt = sqrt(B² + (K/ω − ω(I + I_a))²) / r².
+// NLopt's optimum (on the CVODE model, and on the frequency-domain level for the shipped device)
+// against C_opt = sqrt(B² + (K/ω − ω(I + I_a))²) / r².
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -48,7 +49,9 @@ TEST_P(LinearClosedForm, OptimumMatchesClosedForm) {
   d.pto.kind = GetParam().kind;
   d.pto.stiffness = 2000.0;  // a PTO spring enters K
   const double T = GetParam().T, H = 0.25;
-  const RegularPowerProblem p(d, Fidelity::parse("linear"), H, T);
+  RegularOptions ro;
+  ro.time_domain = true;  // NLopt on the CVODE model (the frequency-domain level is exact)
+  const RegularPowerProblem p(d, Fidelity::parse("linear"), H, T, ro);
   const LinearCoefficients& lc = p.linear();
   // the closed form written out here, not through linear_optimal_damping
   const double w = 2 * M_PI / T;

@@ -13,6 +13,7 @@
 
 #include <fmt/format.h>
 
+#include "rom/control.hpp"
 #include "rom/device_file.hpp"
 #include "rom/linear_theory.hpp"
 #include "rom/optimise.hpp"
@@ -40,6 +41,7 @@ struct RomOptions {
   double ramp_periods = 3, transient_periods = 5, periods = 30;
   bool allow_breaking = false;
   bool quiet = false;
+  bool time_domain = false;
 };
 
 struct WaveOptions {
@@ -55,6 +57,67 @@ struct DampingOptions {
   int scan_points = 13;
   std::string global = "scan", local = "bobyqa";
 };
+
+// --control and the limits (optimise, power-matrix --damping optimise).
+struct ControlCli {
+  std::string control = "damping";
+  double K_min = std::nan(""), K_max = std::nan("");
+  int K_scan_points = 9;
+  double max_pitch = 0, max_force = 0, max_stroke = 0;
+  bool ignore_device_limits = false;
+};
+
+void add_control_options(CLI::App* c, ControlCli& k) {
+  c->add_option("--control", k.control,
+                "what is optimised: the PTO damping C, or C and the PTO spring K_pto (reactive "
+                "control; K_pto may be negative)")
+      ->check(CLI::IsMember({"damping", "damping+stiffness"}))
+      ->capture_default_str();
+  c->add_option("--K-min", k.K_min,
+                "damping+stiffness: lower bound on K_pto, N·m/rad (default -0.9 K_hs, stable)");
+  c->add_option("--K-max", k.K_max,
+                "damping+stiffness: upper bound on K_pto, N·m/rad (default K_hs + 2 max(0, "
+                "K_react))");
+  c->add_option("--K-scan-points", k.K_scan_points, "damping+stiffness: coarse grid in K_pto")
+      ->capture_default_str();
+  c->add_option("--max-pitch", k.max_pitch,
+                "limit on the pitch excursion about theta_eq, rad (regular: largest; irregular: "
+                "significant 2 sigma); the device file's end stops limit it too");
+  c->add_option("--max-force", k.max_force,
+                "limit on the PTO force, N (rotary: N·m); also pto.max_force in the device file");
+  c->add_option("--max-stroke", k.max_stroke,
+                "limit on the PTO stroke about theta_eq, m (rotary: rad); also pto.max_stroke");
+  c->add_flag("--ignore-device-limits", k.ignore_device_limits,
+              "do not take the end stops, pto.max_force or pto.max_stroke as limits");
+}
+
+// The command line's limits alone.
+rom::Limits command_line_limits(const ControlCli& k) {
+  if (k.max_pitch < 0 || k.max_force < 0 || k.max_stroke < 0)
+    throw input::InputError("--max-pitch, --max-force and --max-stroke must be positive");
+  rom::Limits l;
+  if (k.max_pitch > 0) {
+    l.pitch_up = l.pitch_down = k.max_pitch;
+    l.pitch_source = fmt::format("--max-pitch {:g} rad", k.max_pitch);
+  }
+  if (k.max_force > 0) l.force = k.max_force;
+  if (k.max_stroke > 0) l.stroke = k.max_stroke;
+  return l;
+}
+
+// With the device file's, unless ignored.
+rom::Limits cli_limits(const ControlCli& k, const Device& d, double theta_eq) {
+  const rom::Limits l = command_line_limits(k);
+  return k.ignore_device_limits ? l : rom::tighter(l, rom::device_limits(d.pto, theta_eq));
+}
+
+rom::ControlKind control_kind(const ControlCli& k) {
+  try {
+    return rom::parse_control(k.control);
+  } catch (const std::invalid_argument& e) {
+    throw input::InputError(std::string("--control: ") + e.what());
+  }
+}
 
 void add_rom_options(CLI::App* c, RomOptions& o) {
   c->add_option("device", o.device_file, "device file (TOML, see docs/DEVICE.md)")
@@ -75,6 +138,9 @@ void add_rom_options(CLI::App* c, RomOptions& o) {
   c->add_option("--periods", o.periods, "periods averaged (regular waves)")->capture_default_str();
   c->add_flag("--allow-breaking", o.allow_breaking, "run waves past Miche's breaking limit");
   c->add_flag("--quiet,-q", o.quiet, "print only the result line");
+  c->add_flag("--time-domain", o.time_domain,
+              "integrate in time at the linear level too (default there: the closed-form "
+              "frequency-domain response, no integration)");
 }
 
 void add_irregular_options(CLI::App* c, WaveOptions& w, bool with_sea_state) {
@@ -110,6 +176,7 @@ rom::IrregularOptions irregular_options(const RomOptions& o, const WaveOptions& 
   r.tol.rtol = o.rtol;
   r.tol.atol = o.atol;
   r.allow_breaking = o.allow_breaking;
+  r.time_domain = o.time_domain;
   if (!(w.gamma >= 1)) throw input::InputError("--gamma must be >= 1");
   return r;
 }
@@ -150,6 +217,7 @@ rom::RegularOptions regular_options(const RomOptions& o) {
   r.tol.rtol = o.rtol;
   r.tol.atol = o.atol;
   r.allow_breaking = o.allow_breaking;
+  r.time_domain = o.time_domain;
   if (!(o.periods >= 1) || !(o.ramp_periods >= 0) || !(o.transient_periods >= 0))
     throw input::InputError("--periods must be >= 1, --ramp-periods and --transient-periods >= 0");
   if (!(o.rtol > 0) || !(o.atol > 0)) throw input::InputError("--rtol and --atol must be positive");
@@ -203,7 +271,33 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 // ---- wec optimise ----
 
-void run_optimise(const RomOptions& o, const WaveOptions& w, const DampingOptions& dopt) {
+// The control optimiser's options for this problem: bracket around the linear closed form, the
+// CLI's bounds and limits.
+rom::ControlOptions control_options(const DampingOptions& dopt, const ControlCli& k,
+                                    const rom::LinearCoefficients& lin, const Device& device) {
+  rom::ControlOptions co = rom::control_options(lin, control_kind(k), optimise_options(dopt, 1.0));
+  if (std::isfinite(k.K_min)) co.K_min = k.K_min;
+  if (std::isfinite(k.K_max)) co.K_max = k.K_max;
+  if (co.kind == rom::ControlKind::DampingStiffness && !(co.K_max > co.K_min))
+    throw input::InputError(
+        fmt::format("--K-min {:g} --K-max {:g}: need K_min < K_max", co.K_min, co.K_max));
+  co.K_scan_points = k.K_scan_points;
+  co.limits = cli_limits(k, device, lin.theta_eq);
+  return co;
+}
+
+std::string limits_text(const rom::Limits& l, const std::string& u) {
+  std::vector<std::string> v;
+  if (std::isfinite(l.pitch_up) || std::isfinite(l.pitch_down))
+    v.push_back(fmt::format("pitch excursion +{:.4g}/-{:.4g} rad ({})", l.pitch_up, l.pitch_down,
+                            l.pitch_source));
+  if (std::isfinite(l.force)) v.push_back(fmt::format("PTO force {:.5g} {}", l.force, u));
+  if (std::isfinite(l.stroke)) v.push_back(fmt::format("PTO stroke {:.5g}", l.stroke));
+  return v.empty() ? "none" : fmt::format("{}", fmt::join(v, ", "));
+}
+
+void run_optimise(const RomOptions& o, const WaveOptions& w, const DampingOptions& dopt,
+                  const ControlCli& k) {
   const auto t0 = std::chrono::steady_clock::now();
   const Device device = load_device(o);
   const Fidelity fid = pick_fidelity(o, device);
@@ -215,44 +309,84 @@ void run_optimise(const RomOptions& o, const WaveOptions& w, const DampingOption
   else
     irr = std::make_unique<rom::IrregularPowerProblem>(device, fid, w.Hs, w.Tp,
                                                        irregular_options(o, w));
-  auto power = [&](double C) { return regular ? reg->power(C) : irr->power(C); };
+  auto evaluate = [&](const rom::Control& u) {
+    return regular ? reg->evaluate(u) : irr->evaluate(u);
+  };
   auto capture = [&](double P) { return regular ? reg->capture_width(P) : irr->capture_width(P); };
+  const bool fd = regular ? reg->frequency_domain() : irr->frequency_domain();
   const auto& lin = regular ? reg->linear() : irr->linear();
   const double C_lin = rom::linear_optimal_damping(lin);
+  rom::ControlOptions co = control_options(dopt, k, lin, device);
+  if (regular)
+    rom::seed_from_frequency_domain(*reg, co);
+  else
+    rom::seed_from_frequency_domain(*irr, co);
+  const bool stiff = co.kind == rom::ControlKind::DampingStiffness;
   const auto t_opt = std::chrono::steady_clock::now();
-  const rom::Optimum opt = rom::optimise_damping(power, optimise_options(dopt, C_lin));
+  const rom::ControlOptimum res = rom::optimise_control(evaluate, co);
   const double optimise_seconds = seconds_since(t_opt);
-  const rom::CaptureWidth cw = capture(opt.P_opt);
+  const rom::Optimum& opt = res.damping_scan;
+  const double C_opt = res.u.C, K_opt = res.u.K_pto, P_opt = res.r.mean_power;
+  const rom::CaptureWidth cw = capture(P_opt);
   const double r2 = lin.lever * lin.lever;
   const double wall = seconds_since(t0);
   const std::string u = pto_units(device);
+  const std::string fu = device.pto.kind == rom::PtoKind::Rotary ? "N·m" : "N";
+  const std::string su = device.pto.kind == rom::PtoKind::Rotary ? "rad" : "m";
   const double H = regular ? w.H : w.Hs;
   const rom::LinearResponse lr = rom::linear_response(lin, 0.5 * H, C_lin);
   const std::string wave =
       regular ? fmt::format("regular wave H = {:g} m, T = {:g} s", w.H, w.T)
               : fmt::format("irregular sea Hs = {:g} m, Tp = {:g} s, gamma {:g}, seed {}, {} Tp",
                             w.Hs, w.Tp, w.gamma, w.seed, w.record_periods);
+  const std::string domain =
+      fd ? "frequency domain (closed form per component)" : "time domain (CVODE)";
+  const std::string active =
+      res.active.empty() ? std::string("none") : fmt::format("{}", fmt::join(res.active, "; "));
+  const char* amp = regular ? "largest" : "significant (2 sigma)";
 
   if (o.quiet) {
-    fmt::print("C_opt {:.6g} {} P_opt {:.6g} W CWR {:.4f}\n", opt.C_opt, u, opt.P_opt, cw.cwr_deep);
+    fmt::print(
+        "C_opt {:.6g} {} K_pto {:.6g} N·m/rad P_opt {:.6g} W CWR {:.4f} supplied {:.4g} W "
+        "active {}\n",
+        C_opt, u, K_opt, P_opt, cw.cwr_deep, res.r.supplied_power, active);
   } else {
-    fmt::print("wec optimise: {} ({}), {}, depth {:g} m\n", device.source, fid.name(), wave,
-               device.water.depth);
+    fmt::print("wec optimise: {} ({}, {}), {}, depth {:g} m, control {}\n", device.source,
+               fid.name(), domain, wave, device.water.depth, rom::control_name(co.kind));
     fmt::print(
         "  C_opt       {:.5g} {}   ({:.5g} N·m·s/rad about the hinge; lever r = {:.4g} m/rad)\n",
-        opt.C_opt, u, opt.C_opt * r2, lin.lever);
-    fmt::print("  P_opt       {:.5g} W\n", opt.P_opt);
+        C_opt, u, C_opt * r2, lin.lever);
+    fmt::print("  K_pto       {:.5g} N·m/rad{}\n", K_opt,
+               stiff ? fmt::format(" (optimised in [{:.4g}, {:.4g}])", co.K_min, co.K_max)
+                     : " (the device file's pto.stiffness)");
+    fmt::print("  P_opt       {:.5g} W mean absorbed\n", P_opt);
+    fmt::print(
+        "  reactive    {:.5g} W supplied by the PTO to the float (mean of the negative part "
+        "of its power)\n",
+        res.r.supplied_power);
     fmt::print(
         "  CWR         {:.4f} (deep-water P_w = {:.5g} W/m, seed Eq. 9), {:.4f} (finite-depth P_w "
         "= {:.5g} W/m)\n",
         cw.cwr_deep, cw.incident_deep, cw.cwr_finite, cw.incident_finite);
-    fmt::print("  bracket     [{:.4g}, {:.4g}] {} ({} points), peak refined in [{:.4g}, {:.4g}]\n",
-               opt.C_min, opt.C_max, u, opt.global_evaluations, opt.local_lo, opt.local_hi);
     fmt::print(
-        "  evaluations {} ({} global + {} local, {}), {}{}\n", opt.evaluations,
-        opt.global_evaluations, opt.local_evaluations, opt.method,
-        opt.multimodal ? fmt::format("MULTI-MODAL: {} peaks", opt.peaks) : std::string("uni-modal"),
-        opt.at_bound ? ", optimum AT THE BRACKET EDGE (widen --C-min/--C-max)" : "");
+        "  motion      pitch +{:.4g}/-{:.4g} rad, PTO force {:.5g} {}, stroke {:.4g} {} ({})\n",
+        res.r.pitch_up, res.r.pitch_down, res.r.force, fu, res.r.stroke, su, amp);
+    fmt::print("  limits      {}\n", limits_text(co.limits, fu));
+    fmt::print("  active      {}{}{}\n", active,
+               res.constrained ? " (NLopt COBYLA with inequality constraints, no penalty)" : "",
+               res.feasible ? "" : " -- NO FEASIBLE CONTROL FOUND: the least violating one");
+    if (!stiff)
+      fmt::print(
+          "  bracket     [{:.4g}, {:.4g}] {} ({} points), peak refined in [{:.4g}, {:.4g}]\n",
+          opt.C_min, opt.C_max, u, opt.global_evaluations, opt.local_lo, opt.local_hi);
+    fmt::print(
+        "  evaluations {} ({}){}\n", res.evaluations, res.method,
+        stiff ? std::string("")
+              : fmt::format(
+                    ", {}{}",
+                    opt.multimodal ? fmt::format("MULTI-MODAL: {} peaks", opt.peaks)
+                                   : std::string("uni-modal"),
+                    opt.at_bound ? ", optimum AT THE BRACKET EDGE (widen --C-min/--C-max)" : ""));
     if (regular)
       fmt::print(
           "  linear theory C_opt {:.5g} {}, P {:.5g} W (closed form at theta_eq = {:.4g} rad)\n",
@@ -260,10 +394,16 @@ void run_optimise(const RomOptions& o, const WaveOptions& w, const DampingOption
     else
       fmt::print("  linear theory C_opt at the peak frequency {:.5g} {} (bracket centre)\n", C_lin,
                  u);
+    if (stiff) {
+      const auto ro = rom::linear_reactive_optimum(lin);
+      fmt::print(
+          "  linear theory reactive optimum C {:.5g} {}, K_pto {:.5g} N·m/rad at {:.4g} rad/s\n",
+          ro.C, u, ro.K_pto, lin.omega);
+    }
     if (fid.radiation_memory)
       fmt::print("  radiation   {}\n",
                  (regular ? reg->model() : irr->model()).memory()->describe());
-    fmt::print("  wall time   {:.3f} s\n", wall);
+    fmt::print("  wall time   {:.3f} s (optimisation {:.3g} ms)\n", wall, 1e3 * optimise_seconds);
   }
   if (o.out.empty()) return;
   make_out_dir(o.out);
@@ -279,44 +419,68 @@ void run_optimise(const RomOptions& o, const WaveOptions& w, const DampingOption
         .set("record_periods", w.record_periods)
         .set("components", static_cast<long long>(irr->components().size()));
   }
+  Json lj = Json::object();  // null: no limit
+  lj.set("pitch_up", co.limits.pitch_up)
+      .set("pitch_down", co.limits.pitch_down)
+      .set("pitch_source", co.limits.pitch_source)
+      .set("force", co.limits.force)
+      .set("stroke", co.limits.stroke);
   Json j = Json::object();
   j.set("device", device.source)
       .set("fidelity", fid.name())
+      .set("domain", fd ? "frequency" : "time")
+      .set("control", rom::control_name(co.kind))
       .set("wave", wj)
       .set("pto_kind", device.pto.kind == rom::PtoKind::Rotary ? "rotary" : "linear")
       .set("pto_units", u)
-      .set("C_opt", opt.C_opt)
-      .set("C_opt_rotational", opt.C_opt * r2)
+      .set("C_opt", C_opt)
+      .set("C_opt_rotational", C_opt * r2)
+      .set("K_pto", K_opt)
       .set("pto_lever", lin.lever)
-      .set("P_opt", opt.P_opt)
+      .set("P_opt", P_opt)
+      .set("supplied_power", res.r.supplied_power)
+      .set("pitch_up", res.r.pitch_up)
+      .set("pitch_down", res.r.pitch_down)
+      .set("pto_force", res.r.force)
+      .set("pto_stroke", res.r.stroke)
+      .set("limits", lj)
+      .set("active_limits", res.active.empty() ? std::string() : active)
+      .set("constrained", res.constrained)
+      .set("feasible", res.feasible)
       .set("cwr_deep", cw.cwr_deep)
       .set("cwr_finite_depth", cw.cwr_finite)
       .set("incident_power_deep", cw.incident_deep)
       .set("incident_power_finite_depth", cw.incident_finite)
-      .set("bracket", std::vector<double>{opt.C_min, opt.C_max})
-      .set("refined_in", std::vector<double>{opt.local_lo, opt.local_hi})
-      .set("evaluations", opt.evaluations)
-      .set("global_evaluations", opt.global_evaluations)
-      .set("local_evaluations", opt.local_evaluations)
-      .set("method", opt.method)
-      .set("peaks", opt.peaks)
-      .set("multimodal", opt.multimodal)
-      .set("at_bound", opt.at_bound)
-      .set("peak_C", opt.peak_C)
+      .set("evaluations", res.evaluations)
+      .set("method", res.method)
       .set("linear_C_opt", C_lin)
       .set("theta_eq", lin.theta_eq)
       .set("optimise_seconds", optimise_seconds)
       .set("wall_seconds", wall);
+  if (stiff) {
+    j.set("K_bounds", std::vector<double>{co.K_min, co.K_max});
+  } else {
+    j.set("bracket", std::vector<double>{opt.C_min, opt.C_max})
+        .set("refined_in", std::vector<double>{opt.local_lo, opt.local_hi})
+        .set("global_evaluations", opt.global_evaluations)
+        .set("local_evaluations", opt.local_evaluations)
+        .set("peaks", opt.peaks)
+        .set("multimodal", opt.multimodal)
+        .set("at_bound", opt.at_bound)
+        .set("peak_C", opt.peak_C);
+  }
   if (regular) j.set("linear_P_opt", lr.power);
   j.write(o.out + "/optimum.json");
   std::ofstream csv(o.out + "/power_curve.csv");
-  csv << "# wec optimise " << device.source << ": " << wave << " (" << fid.name()
-      << "); every evaluation, sorted by C\n";
-  csv << "C,C_rotational,P,cwr_deep,cwr_finite_depth\n";
-  for (const auto& p : opt.evaluated) {
-    const auto c = capture(p.P);
-    csv << fmt::format("{:.10g},{:.10g},{:.10g},{:.8g},{:.8g}\n", p.C, p.C * r2, p.P, c.cwr_deep,
-                       c.cwr_finite);
+  csv << "# wec optimise " << device.source << ": " << wave << " (" << fid.name() << ", control "
+      << rom::control_name(co.kind) << "); every evaluation, sorted by C\n";
+  csv << "C,C_rotational,P,cwr_deep,cwr_finite_depth,K_pto,supplied_power\n";
+  std::vector<rom::ControlPoint> pts = res.evaluated;
+  std::stable_sort(pts.begin(), pts.end(), [](auto& a, auto& b) { return a.u.C < b.u.C; });
+  for (const auto& p : pts) {
+    const auto c = capture(p.r.mean_power);
+    csv << fmt::format("{:.10g},{:.10g},{:.10g},{:.8g},{:.8g},{:.10g},{:.8g}\n", p.u.C, p.u.C * r2,
+                       p.r.mean_power, c.cwr_deep, c.cwr_finite, p.u.K_pto, p.r.supplied_power);
   }
   if (!o.quiet) fmt::print("  wrote {}/optimum.json, {}/power_curve.csv\n", o.out, o.out);
 }
@@ -461,7 +625,8 @@ struct MatrixCli {
   std::string scatter;
 };
 
-void run_power_matrix(const RomOptions& o, const WaveOptions& w, const MatrixCli& mc) {
+void run_power_matrix(const RomOptions& o, const WaveOptions& w, const MatrixCli& mc,
+                      const ControlCli& k) {
   const auto t0 = std::chrono::steady_clock::now();
   const Device device = load_device(o);
   const Fidelity fid = pick_fidelity(o, device);
@@ -477,9 +642,16 @@ void run_power_matrix(const RomOptions& o, const WaveOptions& w, const MatrixCli
   } else if (mc.damping == "optimise") {
     po.damping = rom::MatrixDamping::Optimise;
   }
+  po.control = control_kind(k);
+  if (po.control == rom::ControlKind::DampingStiffness &&
+      po.damping != rom::MatrixDamping::Optimise)
+    throw input::InputError("--control damping+stiffness needs --damping optimise");
+  po.limits = command_line_limits(k);  // the device file's are added per sea state
+  po.device_limits = !k.ignore_device_limits;
   const auto scatter =
       mc.scatter.empty() ? std::vector<rom::ScatterCell>{} : rom::read_scatter_table(mc.scatter);
   const rom::PowerMatrix m = rom::power_matrix(device, fid, po);
+  const bool uses_fd = rom::uses_frequency_domain(device, fid, o.time_domain);
   std::optional<rom::AnnualEnergy> annual;
   if (!scatter.empty()) annual = rom::annual_energy(m, scatter);
   const double wall = seconds_since(t0);
@@ -487,9 +659,12 @@ void run_power_matrix(const RomOptions& o, const WaveOptions& w, const MatrixCli
   const std::size_t nt = m.Tp.size();
   if (!o.quiet) {
     fmt::print(
-        "wec power-matrix: {} ({}), {} x {} sea states (JONSWAP gamma {:g}, {} Tp each), C: {}\n",
+        "wec power-matrix: {} ({}), {} x {} sea states (JONSWAP gamma {:g}, {} Tp each), C: {}{}\n",
         device.source, fid.name(), m.Hs.size(), nt, w.gamma, w.record_periods,
-        po.damping == rom::MatrixDamping::Fixed ? fmt::format("{:g} {}", po.C, u) : mc.damping);
+        po.damping == rom::MatrixDamping::Fixed ? fmt::format("{:g} {}", po.C, u) : mc.damping,
+        po.damping == rom::MatrixDamping::Optimise
+            ? fmt::format(", control {}", rom::control_name(po.control))
+            : std::string());
     fmt::print("  mean power (W); rows Hs (m), columns Tp (s)\n  {:>8}", "Hs\\Tp");
     for (double t : m.Tp) fmt::print(" {:>9.4g}", t);
     fmt::print("\n");
@@ -505,17 +680,25 @@ void run_power_matrix(const RomOptions& o, const WaveOptions& w, const MatrixCli
     if (annual)
       fmt::print("  annual energy {:.5g} kWh over {:g} h (mean {:.4g} W) from {}\n",
                  annual->energy_J / 3.6e6, annual->hours, annual->mean_power, mc.scatter);
-    fmt::print("  {} model evaluations, wall time {:.3f} s\n", m.evaluations, wall);
+    std::size_t limited = 0;
+    for (const auto& a : m.active) limited += a.empty() ? 0 : 1;
+    if (limited > 0)
+      fmt::print("  {} of {} sea states at a limit (power_matrix.csv: active_limits)\n", limited,
+                 m.active.size());
+    fmt::print("  {} model evaluations ({}), wall time {:.3f} s\n", m.evaluations,
+               uses_fd ? "frequency domain" : "time domain", wall);
   }
   if (o.out.empty()) return;
   make_out_dir(o.out);
   std::ofstream csv(o.out + "/power_matrix.csv");
   csv << "# wec power-matrix " << device.source << " (" << fid.name() << ")\n";
-  csv << "Hs,Tp,P,C,cwr_deep,cwr_finite_depth,incident_power_deep,note\n";
-  for (std::size_t k = 0; k < m.P.size(); ++k)
-    csv << fmt::format("{:.10g},{:.10g},{:.10g},{:.10g},{:.8g},{:.8g},{:.8g},\"{}\"\n",
-                       m.Hs[k / nt], m.Tp[k % nt], m.P[k], m.C[k], m.cwr_deep[k], m.cwr_finite[k],
-                       m.incident_deep[k], m.note[k]);
+  csv << "Hs,Tp,P,C,cwr_deep,cwr_finite_depth,incident_power_deep,note,K_pto,supplied_power,"
+         "active_limits\n";
+  for (std::size_t c = 0; c < m.P.size(); ++c)
+    csv << fmt::format(
+        "{:.10g},{:.10g},{:.10g},{:.10g},{:.8g},{:.8g},{:.8g},\"{}\",{:.10g},{:.8g},\"{}\"\n",
+        m.Hs[c / nt], m.Tp[c % nt], m.P[c], m.C[c], m.cwr_deep[c], m.cwr_finite[c],
+        m.incident_deep[c], m.note[c], m.K_pto[c], m.supplied_power[c], m.active[c]);
   Json j = Json::object();
   j.set("device", device.source)
       .set("fidelity", fid.name())
@@ -523,6 +706,9 @@ void run_power_matrix(const RomOptions& o, const WaveOptions& w, const MatrixCli
       .set("Tp", m.Tp)
       .set("P", m.P)
       .set("C", m.C)
+      .set("K_pto", m.K_pto)
+      .set("supplied_power", m.supplied_power)
+      .set("control", rom::control_name(po.control))
       .set("cwr_deep", m.cwr_deep)
       .set("cwr_finite_depth", m.cwr_finite)
       .set("pto_units", u)
@@ -547,12 +733,16 @@ void register_rom_commands(CLI::App& app) {
     auto o = std::make_shared<RomOptions>();
     auto w = std::make_shared<WaveOptions>();
     auto d = std::make_shared<DampingOptions>();
+    auto k = std::make_shared<ControlCli>();
     CLI::App* c = app.add_subcommand(
-        "optimise", "optimal PTO damping C of a device in a wave (ROM: CVODE + NLopt)");
+        "optimise",
+        "optimal PTO damping C (and spring K_pto) of a device in a wave, within limits (ROM: "
+        "frequency domain or CVODE, NLopt)");
     add_rom_options(c, *o);
     add_wave_options(c, *w);
     add_damping_options(c, *d);
-    c->callback([o, w, d] { guarded([&] { run_optimise(*o, *w, *d); }); });
+    add_control_options(c, *k);
+    c->callback([o, w, d, k] { guarded([&] { run_optimise(*o, *w, *d, *k); }); });
   }
   {
     auto o = std::make_shared<RomOptions>();
@@ -582,6 +772,7 @@ void register_rom_commands(CLI::App& app) {
     auto o = std::make_shared<RomOptions>();
     auto w = std::make_shared<WaveOptions>();
     auto m = std::make_shared<MatrixCli>();
+    auto k = std::make_shared<ControlCli>();
     CLI::App* c = app.add_subcommand(
         "power-matrix", "mean power over irregular sea states Hs x Tp (OpenMP), annual energy");
     add_rom_options(c, *o);
@@ -596,7 +787,8 @@ void register_rom_commands(CLI::App& app) {
     c->add_option("--scatter", m->scatter, "scatter table CSV 'Hs,Tp,hours' for the annual energy")
         ->check(CLI::ExistingFile);
     add_irregular_options(c, *w, false);
-    c->callback([o, w, m] { guarded([&] { run_power_matrix(*o, *w, *m); }); });
+    add_control_options(c, *k);
+    c->callback([o, w, m, k] { guarded([&] { run_power_matrix(*o, *w, *m, *k); }); });
   }
 }
 
