@@ -1,6 +1,8 @@
 #include "sph/bodies/motion_builder.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -50,6 +52,30 @@ Eigen::Vector3d direction(const Section& s, const std::string& key, int dim,
   if (!(d.norm() > 0.0)) s.fail(key, "must be a non-zero vector");
   return d.normalized();
 }
+
+// With a symmetry plane y = y0 (SceneContext::symmetry_y) a moving body must stay symmetric
+// about it: rotations about axes along y, translations in planes of constant y, and a CoG on
+// the plane. The solver gives it the whole body's load (no y force, a moment along y only).
+struct SymmetryCheck {
+  std::optional<double> y0;
+  static constexpr double kTol = 1e-9;
+  void rotation_axis(const Section& s, const char* key, const Eigen::Vector3d& axis) const {
+    if (y0 && (std::abs(axis.x()) > kTol || std::abs(axis.z()) > kTol))
+      s.fail(key, "must be along y: the body must stay symmetric about the symmetry plane");
+  }
+  void in_plane(const Section& s, const char* key, const Eigen::Vector3d& v) const {
+    if (y0 && std::abs(v.y()) > kTol)
+      s.fail(key,
+             "must have no y component: the body must stay symmetric about the symmetry "
+             "plane");
+  }
+  void on_plane(const Section& s, const char* key, const Eigen::Vector3d& point) const {
+    if (y0 && std::abs(point.y() - *y0) > kTol * std::max(1.0, std::abs(*y0)))
+      s.fail(key, fmt::format("must lie on the symmetry plane y = {:.6g} m (a body symmetric "
+                              "about it has its CoG there)",
+                              *y0));
+  }
+};
 
 // optional: prescribed bodies (mass only enters the holding load); a slider needs no inertia.
 MassProperties mass_properties(const Section& body, const SceneContext& ctx, bool optional,
@@ -145,6 +171,7 @@ PtoSpec pto_spec(const std::optional<Section>& s, int dim) {
 std::unique_ptr<RigidMotion> make(const std::string& motion, const Section& body,
                                   const SceneContext& ctx) {
   const int dim = ctx.dim;
+  const SymmetryCheck symmetric{ctx.symmetry_y};
   if (motion == "prescribed") {
     const Section s = body.section("prescribed");
     PrescribedSpec p;
@@ -154,11 +181,14 @@ std::unique_ptr<RigidMotion> make(const std::string& motion, const Section& body
     if (kind == "translation") {
       p.kind = PrescribedSpec::Kind::Translation;
       p.direction = direction(s, "direction", dim, Eigen::Vector3d::UnitX());
+      symmetric.in_plane(s, "direction", p.direction);
     } else {
       p.kind = PrescribedSpec::Kind::Rotation;
       p.direction = rotation_axis(s, dim);
       p.point = scene_vector(s, "point", dim);
+      symmetric.rotation_axis(s, "axis", p.direction);
     }
+    if (body.has("cog")) symmetric.on_plane(body, "cog", p.mass.cog);
     p.law = motion_law(s);
     return std::make_unique<PrescribedMotion>(p);
   }
@@ -173,6 +203,8 @@ std::unique_ptr<RigidMotion> make(const std::string& motion, const Section& body
     p.particle_angle = p.theta0;  // the shape builder generates the particles at theta0
     p.omega0 = s.number("omega0", 0.0);
     p.pto = pto_spec(body.section_if("pto"), dim);
+    symmetric.rotation_axis(s, "axis", p.axis);
+    symmetric.on_plane(body, "cog", p.mass.cog);
     try {
       return std::make_unique<HingeMotion>(p);
     } catch (const MotionError& e) {
@@ -190,6 +222,8 @@ std::unique_ptr<RigidMotion> make(const std::string& motion, const Section& body
     } else {
       p.direction = Eigen::Vector3d::UnitZ();
     }
+    if (s) symmetric.in_plane(*s, "direction", p.direction);
+    symmetric.on_plane(body, "cog", p.mass.cog);
     return std::make_unique<SliderMotion>(p);
   }
   if (motion == "free") {
@@ -205,7 +239,10 @@ std::unique_ptr<RigidMotion> make(const std::string& motion, const Section& body
       } else {
         p.omega0 = scene_vector(*s, "omega0", 3, Eigen::Vector3d::Zero());
       }
+      symmetric.in_plane(*s, "velocity0", p.velocity0);
+      symmetric.rotation_axis(*s, "omega0", p.omega0);
     }
+    symmetric.on_plane(body, "cog", p.mass.cog);
     return std::make_unique<FreeMotion>(p);
   }
   return nullptr;

@@ -2,6 +2,8 @@
 
 #include "sph/core/parallel.hpp"
 
+#include <omp.h>
+
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -35,13 +37,40 @@ void CellList<Dim>::build(const double* position, std::size_t n, std::vector<std
 #pragma omp parallel for schedule(static) if (n > static_cast <std::size_t>(kParallelMin))
   for (std::size_t i = 0; i < n; ++i)
     key_[i] = static_cast<std::uint32_t>(linear(cell_of(position + i * Dim)));
-  // counting sort, stable (keeps the previous order inside a cell, so the result is deterministic)
-  std::fill(begin_.begin(), begin_.end(), 0u);
-  for (std::size_t i = 0; i < n; ++i) ++begin_[key_[i] + 1];
-  for (std::size_t c = 1; c < begin_.size(); ++c) begin_[c] += begin_[c - 1];
-  std::vector<std::uint32_t> next(begin_.begin(), begin_.end() - 1);
+  // counting sort, stable (keeps the previous order inside a cell, so the result is unique and
+  // does not depend on the thread count): each thread counts its static range of points per
+  // cell, a point's slot is then the cell's start plus the counts of the threads before it in that
+  // cell plus its rank in its own range
   order.resize(n);
-  for (std::size_t i = 0; i < n; ++i) order[next[key_[i]]++] = i;
+  const std::size_t cells = begin_.size() - 1;
+  const bool parallel = n > static_cast<std::size_t>(kParallelMin);
+  const int threads = parallel ? omp_get_max_threads() : 1;
+  thread_count_.assign(static_cast<std::size_t>(threads) * cells, 0u);
+#pragma omp parallel num_threads(threads) if (parallel)
+  {
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+    std::size_t first, last;
+    static_range(n, t, nt, first, last);
+    std::uint32_t* mine = thread_count_.data() + static_cast<std::size_t>(t) * cells;
+    for (std::size_t i = first; i < last; ++i) ++mine[key_[i]];
+#pragma omp barrier
+#pragma omp single
+    {
+      // cell-major, thread-minor offsets; begin_ gets each cell's first slot
+      std::uint32_t running = 0;
+      for (std::size_t c = 0; c < cells; ++c) {
+        begin_[c] = running;
+        for (int s = 0; s < nt; ++s) {
+          std::uint32_t& k = thread_count_[static_cast<std::size_t>(s) * cells + c];
+          const std::uint32_t count = k;
+          k = running;
+          running += count;
+        }
+      }
+      begin_[cells] = running;
+    }
+    for (std::size_t i = first; i < last; ++i) order[mine[key_[i]]++] = i;
+  }
   sorted_cell_.resize(n);
 #pragma omp parallel for schedule(static) if (n > static_cast <std::size_t>(kParallelMin))
   for (std::size_t k = 0; k < n; ++k) sorted_cell_[k] = cell_of(position + order[k] * Dim);

@@ -69,8 +69,9 @@ class CellList {
   std::array<double, Dim> lower_{};
   std::array<int, Dim> count_{};
   double inv_cell_ = 1.0;
-  std::vector<std::uint32_t> begin_;  // cell_count + 1 offsets into the sorted order
-  std::vector<std::uint32_t> key_;    // scratch: linear cell of each unsorted point
+  std::vector<std::uint32_t> begin_;         // cell_count + 1 offsets into the sorted order
+  std::vector<std::uint32_t> key_;           // scratch: linear cell of each unsorted point
+  std::vector<std::uint32_t> thread_count_;  // scratch: per thread and cell, counts then slots
   std::vector<Cell> sorted_cell_;
 };
 

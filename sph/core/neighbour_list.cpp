@@ -23,7 +23,7 @@ void build_neighbour_list(const CellList<Dim>& cells, const double* position, co
   // per thread), writing every candidate and advancing only for a neighbour, so the scan has no
   // unpredictable branch. The blocks are copied into place once the offsets are known.
   auto& buffers = list.thread_buffers;
-  std::vector<std::size_t> first_i, used_by;
+  std::vector<std::size_t> first_i, end_i, used_by;
 #pragma omp parallel if (sn > 256)
   {
     const int t = omp_get_thread_num();
@@ -31,6 +31,7 @@ void build_neighbour_list(const CellList<Dim>& cells, const double* position, co
     {
       buffers.resize(std::max<std::size_t>(buffers.size(), omp_get_num_threads()));
       first_i.assign(omp_get_num_threads(), n);
+      end_i.assign(omp_get_num_threads(), n);
       used_by.assign(omp_get_num_threads(), 0);
     }
     auto& buf = buffers[t];
@@ -39,6 +40,7 @@ void build_neighbour_list(const CellList<Dim>& cells, const double* position, co
     for (std::ptrdiff_t si = 0; si < sn; ++si) {
       const std::size_t i = static_cast<std::size_t>(si);
       if (first_i[t] == n) first_i[t] = i;
+      end_i[t] = i + 1;
       const std::size_t used_before = used;
       const double* xi = position + i * Dim;
       const bool fluid_i = kind[i] == kFluid;
@@ -66,14 +68,26 @@ void build_neighbour_list(const CellList<Dim>& cells, const double* position, co
     }
     used_by[t] = used;  // the buffer keeps its size (only grows): no zero-fill next step
 #pragma omp barrier
+    // offsets: each thread's block of i starts after the neighbours of the threads before it
 #pragma omp single
     {
-      for (std::size_t k = 1; k <= n; ++k) count[k] += count[k - 1];
-      list.index.resize(count[n]);
+      std::size_t total = 0;
+      for (std::size_t s = 0; s < used_by.size(); ++s) {
+        const std::size_t u = used_by[s];
+        used_by[s] = total;  // now the start of thread s's block in the index
+        total += u;
+      }
+      list.index.resize(total);
     }
-    if (first_i[t] < n)
-      std::memcpy(list.index.data() + list.begin[first_i[t]], buf.data(),
-                  used_by[t] * sizeof(std::uint32_t));
+    if (first_i[t] < n) {
+      std::size_t running = used_by[t];
+      for (std::size_t i = first_i[t]; i < end_i[t]; ++i) {
+        running += count[i + 1];
+        count[i + 1] = running;
+      }
+      const std::size_t mine = running - used_by[t];
+      std::memcpy(list.index.data() + used_by[t], buf.data(), mine * sizeof(std::uint32_t));
+    }
   }
 }
 

@@ -27,6 +27,10 @@ struct PairBlock {
   const PairModel* model = nullptr;
   std::size_t lo = 0, hi = 0;
   PairSums<Dim>* sums = nullptr;
+  // optional mirror images (sph/core/mirror_halo.hpp): halo_list->begin[i] .. begin[i + 1] index
+  // the fields of `halo`; their pairs add to i only (the image's own sums belong to its source)
+  const NeighbourList* halo_list = nullptr;
+  const PairInput* halo = nullptr;
 };
 
 template <int Dim>

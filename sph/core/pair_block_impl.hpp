@@ -231,6 +231,80 @@ using ViscosityOf =
     std::conditional_t<V == Viscosity::none, NoViscosity,
                        std::conditional_t<V == Viscosity::monaghan1992, Monaghan1992, LoShao2002>>;
 
+// Particle i's own sums over its pairs, before they join its block buffer.
+template <int Dim>
+struct OwnSums {
+  double drho, diff, vmax;
+  double acc[Dim];
+  bool near_wall;
+};
+
+// Gathers the pairs (i, j) for the `count` neighbours j at `js` from `src` a batch at a time,
+// computes their terms and adds them to i and, when TwoSided, to j's sums (sums_at[j], minus the
+// force; sums[j - lo]). A pair in the skin adds zeros (a sum starting at +0 is unchanged by adding
+// +-0), so only the wall flags test the support. The force is added to every particle: the
+// reduction keeps it only for fluid and body particles.
+template <bool TwoSided, int Dim, class Diffusion, class Visc>
+__attribute__((always_inline)) inline void add_pairs(const PairTerms<Dim, Diffusion, Visc>& terms,
+                                                     PairBatch<Dim>& batch, OwnSums<Dim>& own,
+                                                     bool fluid_i, bool diffuse_boundaries,
+                                                     bool series_only, const double* xi,
+                                                     const double* vi, const std::uint32_t* list_js,
+                                                     std::size_t count, const PairInput& src,
+                                                     PairSums<Dim>* sums, std::size_t lo) {
+  for (std::size_t k0 = 0; k0 < count; k0 += kPairBatch) {
+    const std::size_t len = std::min(kPairBatch, count - k0);
+    const std::uint32_t* js = list_js + k0;
+    for (std::size_t l = 0; l < len; ++l) {
+      const std::size_t j = js[l];
+      for (int d = 0; d < Dim; ++d) {
+        batch.r[d][l] = xi[d] - src.position[j * Dim + d];
+        batch.v[d][l] = vi[d] - src.velocity[j * Dim + d];
+      }
+      batch.rho_j[l] = src.density[j];
+      batch.inv_rho_j[l] = src.inv_density[j];
+      batch.p_j[l] = src.pressure[j];
+      batch.c_j[l] = src.sound_speed[j];
+    }
+    if (series_only)
+      terms.template compute<true>(batch, len);
+    else
+      terms.template compute<false>(batch, len);
+    for (std::size_t l = 0; l < len; ++l) {
+      const std::size_t j = js[l];
+      [[maybe_unused]] PairSums<Dim>* sj = TwoSided ? &sums[j - lo] : nullptr;
+      own.drho += batch.drho[l];
+      own.vmax = std::max(own.vmax, batch.visc_rate[l]);
+      if constexpr (TwoSided) {
+        sj->drho += batch.drho[l];
+        sj->vmax = std::max(sj->vmax, batch.visc_rate[l]);
+      }
+      if constexpr (Diffusion::enabled) {
+        const bool fluid_j = src.kind[j] == kFluid;
+        if (fluid_i && fluid_j) {
+          own.diff += batch.diff_i[l];
+          if constexpr (TwoSided) sj->diff += batch.diff_j[l];
+        } else if (batch.r2[l] < terms.support2) {
+          if (fluid_i)
+            own.near_wall = true;
+          else if constexpr (TwoSided)
+            sj->near_wall = 1.0;     // j is the fluid one
+          if (diffuse_boundaries) {  // only the boundary end takes its term
+            if (!fluid_i)
+              own.diff += batch.diff_i[l];
+            else if constexpr (TwoSided)
+              sj->diff += batch.diff_j[l];
+          }
+        }
+      }
+      for (int d = 0; d < Dim; ++d) {
+        own.acc[d] += batch.f[d][l];
+        if constexpr (TwoSided) sj->acc[d] -= batch.f[d][l];
+      }
+    }
+  }
+}
+
 }  // namespace
 
 template <int Dim, DensityDiffusion D, Viscosity V>
@@ -270,71 +344,25 @@ void pair_block(const PairBlock<Dim>& block) {
                                                 in.inv_density[i],
                                                 in.pressure[i],
                                                 in.sound_speed[i]};
-    double drho = 0.0, diff = 0.0, vmax = 0.0;
-    double acc[Dim] = {};
-    bool near_wall = false;
 
     // the particles j > i within the support plus a skin, boundary-boundary pairs excluded,
-    // in cell order (a fixed order)
-    for (std::size_t k0 = list.begin[i], k_end = list.begin[i + 1]; k0 < k_end; k0 += kPairBatch) {
-      const std::size_t len = std::min(kPairBatch, k_end - k0);
-      const std::uint32_t* js = index + k0;
-      for (std::size_t l = 0; l < len; ++l) {
-        const std::size_t j = js[l];
-        for (int d = 0; d < Dim; ++d) {
-          batch.r[d][l] = xi[d] - in.position[j * Dim + d];
-          batch.v[d][l] = vi[d] - in.velocity[j * Dim + d];
-        }
-        batch.rho_j[l] = in.density[j];
-        batch.inv_rho_j[l] = in.inv_density[j];
-        batch.p_j[l] = in.pressure[j];
-        batch.c_j[l] = in.sound_speed[j];
-      }
-      if (series_only)
-        terms.template compute<true>(batch, len);
-      else
-        terms.template compute<false>(batch, len);
-      // A pair in the skin adds zeros (a sum starting at +0 is unchanged by adding +-0), so
-      // only the wall flags test the support. The force is added to every particle: the
-      // reduction keeps it only for fluid and body particles.
-      for (std::size_t l = 0; l < len; ++l) {
-        const std::size_t j = js[l];
-        Sums& sj = sums[j - lo];
-        drho += batch.drho[l];
-        sj.drho += batch.drho[l];
-        vmax = std::max(vmax, batch.visc_rate[l]);
-        sj.vmax = std::max(sj.vmax, batch.visc_rate[l]);
-        if constexpr (Diffusion::enabled) {
-          const bool fluid_j = in.kind[j] == kFluid;
-          if (fluid_i && fluid_j) {
-            diff += batch.diff_i[l];
-            sj.diff += batch.diff_j[l];
-          } else if (batch.r2[l] < support2) {
-            if (fluid_i)
-              near_wall = true;
-            else
-              sj.near_wall = 1.0;      // j is the fluid one
-            if (diffuse_boundaries) {  // only the boundary end takes its term
-              if (fluid_i)
-                sj.diff += batch.diff_j[l];
-              else
-                diff += batch.diff_i[l];
-            }
-          }
-        }
-        for (int d = 0; d < Dim; ++d) {
-          acc[d] += batch.f[d][l];
-          sj.acc[d] -= batch.f[d][l];
-        }
-      }
+    // in cell order (a fixed order); then i's mirror-image neighbours, which add to i only
+    OwnSums<Dim> own{};
+    add_pairs<true>(terms, batch, own, fluid_i, diffuse_boundaries, series_only, xi, vi,
+                    index + list.begin[i], list.begin[i + 1] - list.begin[i], in, sums, lo);
+    if (block.halo_list) {
+      const NeighbourList& images = *block.halo_list;
+      add_pairs<false>(terms, batch, own, fluid_i, diffuse_boundaries, series_only, xi, vi,
+                       images.index.data() + images.begin[i], images.begin[i + 1] - images.begin[i],
+                       *block.halo, sums, lo);
     }
 
     Sums& si = sums[i - lo];
-    si.drho += drho;
-    si.diff += diff;
-    si.vmax = std::max(si.vmax, vmax);
-    for (int d = 0; d < Dim; ++d) si.acc[d] += acc[d];
-    if (near_wall) si.near_wall = 1.0;
+    si.drho += own.drho;
+    si.diff += own.diff;
+    si.vmax = std::max(si.vmax, own.vmax);
+    for (int d = 0; d < Dim; ++d) si.acc[d] += own.acc[d];
+    if (own.near_wall) si.near_wall = 1.0;
   }
 }
 

@@ -51,7 +51,7 @@ constexpr int kBody = static_cast<int>(ParticleKind::body);
 
 template <int Dim, DensityDiffusion D, Viscosity V>
 void pair_loop(const NeighbourList& list, const PairInput& in, const PairModel& model,
-               PairScratch& scratch, PairOutput& out) {
+               PairScratch& scratch, PairOutput& out, const PairHalo* halo) {
 #if defined(WECSPH_PAIR_LOOP_AVX2)
   const PairBlockFunction<Dim> pair_block =
       pair_loop_uses_avx2() ? &avx2::pair_block<Dim, D, V> : &baseline::pair_block<Dim, D, V>;
@@ -72,17 +72,21 @@ void pair_loop(const NeighbourList& list, const PairInput& in, const PairModel& 
   // depend on the thread count, so neither do the results.
   const std::size_t blocks = (n + kPairBlock - 1) / kPairBlock;
   scratch.block_end.assign(blocks, 0);
-  for (std::size_t b = 0; b < blocks; ++b) {
+  const std::ptrdiff_t sblocks = static_cast<std::ptrdiff_t>(blocks);
+#pragma omp parallel for schedule(static) if (n > 256)
+  for (std::ptrdiff_t sb = 0; sb < sblocks; ++sb) {
+    const std::size_t b = static_cast<std::size_t>(sb);
     const std::size_t lo = b * kPairBlock, hi = std::min(n, lo + kPairBlock);
     std::size_t end = hi;
     for (std::size_t i = lo; i < hi; ++i)
       if (list.begin[i + 1] > list.begin[i])
         end = std::max<std::size_t>(end, index[list.begin[i + 1] - 1] + 1);  // ascending
-    // a running maximum, so the blocks covering a particle are consecutive
-    scratch.block_end[b] = b > 0 ? std::max(end, scratch.block_end[b - 1]) : end;
+    scratch.block_end[b] = end;
   }
+  // a running maximum, so the blocks covering a particle are consecutive
+  for (std::size_t b = 1; b < blocks; ++b)
+    scratch.block_end[b] = std::max(scratch.block_end[b], scratch.block_end[b - 1]);
   if (scratch.block_sums.size() < blocks) scratch.block_sums.resize(blocks);
-  const std::ptrdiff_t sblocks = static_cast<std::ptrdiff_t>(blocks);
 
 #pragma omp parallel if (n > 256)
   {
@@ -94,7 +98,8 @@ void pair_loop(const NeighbourList& list, const PairInput& in, const PairModel& 
       words.assign((scratch.block_end[b] - lo) * kWords, 0.0);
       Sums* sums = reinterpret_cast<Sums*>(words.data());  // sums[k - lo] for k in [lo, end)
 
-      pair_block(PairBlock<Dim>{&list, &in, &model, lo, hi, sums});
+      pair_block(PairBlock<Dim>{&list, &in, &model, lo, hi, sums, halo ? halo->list : nullptr,
+                                halo ? &halo->fields : nullptr});
     }
 
     // add up the blocks covering each particle, in block order

@@ -41,6 +41,14 @@ struct PairOutput {
   double* viscous_rate = nullptr;  // n: max_j |h v_ij.r_ij / (r^2 + eta^2)|
 };
 
+// Mirror images of particles (sph/core/mirror_halo.hpp) that the particles interact with
+// besides each other: list.begin[i] .. list.begin[i + 1] are i's image neighbours, indices into
+// `fields` (same layout as PairInput, n = the image count). A pair with an image adds to i only.
+struct PairHalo {
+  const NeighbourList* list = nullptr;
+  PairInput fields;
+};
+
 // Particles per block of the pair loop: fixed (not per thread), so results do not depend on the
 // thread count; small enough for two threads to share the blocks of a 20 000-particle scene
 // evenly, large enough that a block's buffer (its particles plus the neighbours j > i they
@@ -55,7 +63,7 @@ struct PairScratch {
 
 template <int Dim>
 using PairLoopFunction = void (*)(const NeighbourList&, const PairInput&, const PairModel&,
-                                  PairScratch&, PairOutput&);
+                                  PairScratch&, PairOutput&, const PairHalo* halo);
 
 // Whether the pair loop's vector pass uses AVX2: when the CPU has it, unless the environment sets
 // WECSPH_PAIR_LOOP=baseline. The results are bit-identical either way (no FMA); the switch is for

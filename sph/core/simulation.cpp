@@ -1,6 +1,7 @@
 #include "sph/core/simulation.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -27,6 +28,40 @@ void permute(std::vector<T>& field, const std::vector<std::size_t>& order, int s
   for (std::ptrdiff_t k = 0; k < n; ++k)
     for (int d = 0; d < stride; ++d) scratch[k * stride + d] = field[order[k] * stride + d];
   field.swap(scratch);
+}
+
+// The load on a body symmetric about the plane y = y0 from the load on its half y > y0 (moment
+// about `about`): the mirror half adds the same x and z force and cancels the y force; about a
+// point on the plane its moment adds the same y component and cancels x and z.
+BodyLoad whole_body_load(const BodyLoad& half, const Eigen::Vector3d& about, double y0) {
+  const Eigen::Vector3d on_plane(about.x(), y0, about.z());
+  const Eigen::Vector3d m_plane = half.moment + (about - on_plane).cross(half.force);
+  BodyLoad whole;
+  whole.force = Eigen::Vector3d(2.0 * half.force.x(), 0.0, 2.0 * half.force.z());
+  const Eigen::Vector3d m_whole_plane(0.0, 2.0 * m_plane.y(), 0.0);
+  whole.moment = m_whole_plane + (on_plane - about).cross(whole.force);
+  return whole;
+}
+
+// Adds the wall time since the previous lap to a phase's total.
+class PhaseClock {
+ public:
+  void lap(double& total) {
+    const auto now = std::chrono::steady_clock::now();
+    total += std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+// to = from, the copy split over the threads (a step copies its state three times)
+void parallel_copy(const std::vector<double>& from, std::vector<double>& to) {
+  to.resize(from.size());
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(from.size());
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+  for (std::ptrdiff_t k = 0; k < n; ++k) to[k] = from[k];
 }
 
 template <int Dim>
@@ -76,6 +111,18 @@ Simulation::Simulation(SolverSettings settings, Particles particles, std::vector
         fmt::format("Simulation: mdbc needs 3 ghost offset components per particle ({}), got {}",
                     3 * p_.size(), ghost_offset_.size()));
   if (!mdbc()) ghost_offset_.clear();
+  if (settings_.symmetry_y) {
+    if (dim != 3) throw std::invalid_argument("Simulation: a symmetry plane needs dim = 3");
+    if (mdbc())
+      throw std::invalid_argument(
+          "Simulation: a symmetry plane works with DBC boundaries only (mDBC ghost nodes near the "
+          "plane would miss the mirrored fluid)");
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      if (!(p_.position[i * 3 + 1] > *settings_.symmetry_y))
+        throw std::invalid_argument(fmt::format(
+            "Simulation: particle {} at y = {:.6g} m is not above the symmetry plane y = {:.6g} m",
+            i, p_.position[i * 3 + 1], *settings_.symmetry_y));
+  }
 
   // the cell grid: cells of the neighbour-list radius (kernel support 2h plus the skin)
   const double cell = 2.0 * settings_.h + skin();
@@ -85,6 +132,13 @@ Simulation::Simulation(SolverSettings settings, Particles particles, std::vector
   } else {
     cells3_ = CellList<3>(head<3>(settings_.grid_lower), head<3>(settings_.grid_upper), cell);
     loop3_ = select_pair_loop<3>(settings_.model);
+    if (settings_.symmetry_y) {
+      // the images' grid: the band of two cells either side of the plane
+      auto lower = settings_.grid_lower, upper = settings_.grid_upper;
+      lower[1] = *settings_.symmetry_y - 2.0 * cell;
+      upper[1] = *settings_.symmetry_y + 2.0 * cell;
+      halo_ = MirrorHalo(*settings_.symmetry_y, lower, upper, cell);
+    }
   }
 
   // bodies: reference configuration of the particles of bodies that move
@@ -151,16 +205,28 @@ void Simulation::sort_by_cell(bool with_saved_state) {
   const std::size_t n = p_.size();
   fluid_prefix_.resize(n + 1);
   fluid_prefix_[0] = 0;
-  for (std::size_t k = 0; k < n; ++k)
-    fluid_prefix_[k + 1] = fluid_prefix_[k] + (p_.kind[k] == static_cast<int>(ParticleKind::fluid));
+  const std::ptrdiff_t sn = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static) if (sn > kParallelMin)
+  for (std::ptrdiff_t k = 0; k < sn; ++k)
+    fluid_prefix_[k + 1] = p_.kind[k] == static_cast<int>(ParticleKind::fluid);
+  inclusive_scan_offsets(fluid_prefix_);
+  // the particles whose acceleration makes a body's load, in sorted order (the load's sum order)
+  load_particles_.clear();
+  if (any_body_needs_load_)
+    for (std::size_t k = 0; k < n; ++k)
+      if (p_.body[k] >= 0 && p_.kind[k] == static_cast<int>(ParticleKind::body))
+        load_particles_.push_back(static_cast<std::uint32_t>(k));
   build_neighbour_list<Dim>(cells, p_.position.data(), p_.kind.data(), fluid_prefix_.data(), n,
                             2.0 * settings_.h + skin(), neighbours_);
-  list_position_ = p_.position;
+  if constexpr (Dim == 3)
+    if (settings_.symmetry_y)
+      halo_.build(p_.position.data(), p_.kind.data(), n, 2.0 * settings_.h + skin());
+  parallel_copy(p_.position, list_position_);
   if (mdbc()) {
     place_ghosts<Dim>();
     build_ghost_list<Dim>(cells, p_.position.data(), p_.kind.data(), ghost_.data(), n,
                           2.0 * settings_.h + skin(), ghost_list_);
-    ghost_list_position_ = ghost_;
+    parallel_copy(ghost_, ghost_list_position_);
   }
   ++list_builds_;
 }
@@ -253,10 +319,16 @@ void Simulation::compute_rates() {
   in.eos_gamma = eos.gamma;
   in.gravity = settings_.gravity;
   PairOutput out{density_rate_.data(), acceleration_.data(), viscous_rate_.data()};
+  const PairHalo* halo = nullptr;
+  if (settings_.symmetry_y) {
+    halo_.refresh(in.position, in.velocity, in.density, in.pressure, in.inv_density, in.sound_speed,
+                  in.kind);
+    halo = &halo_.pair_halo();
+  }
   if constexpr (Dim == 2)
-    loop2_(neighbours_, in, settings_.model, pair_scratch_, out);
+    loop2_(neighbours_, in, settings_.model, pair_scratch_, out, halo);
   else
-    loop3_(neighbours_, in, settings_.model, pair_scratch_, out);
+    loop3_(neighbours_, in, settings_.model, pair_scratch_, out, halo);
   if (mdbc()) {
     // boundary densities come from the fluid at every evaluation, not from their rate
 #pragma omp parallel for schedule(static) if (sn > kParallelMin)
@@ -303,13 +375,15 @@ void Simulation::move_bodies(Stage stage, double dt) {
   std::vector<Eigen::Vector3d> about(bodies_.size());
   for (std::size_t b = 0; b < bodies_.size(); ++b)
     about[b] = bodies_[b].motion->reference_point() + bodies_[b].motion->pose().translation;
-  for (std::size_t i = 0; i < p_.size(); ++i) {
+  for (const std::uint32_t i : load_particles_) {
     const int b = p_.body[i];
-    if (b < 0 || p_.kind[i] != static_cast<int>(ParticleKind::body)) continue;
     const Eigen::Vector3d f = m * to_world<Dim>(&acceleration_[i * Dim]);
     loads_[b].force += f;
     loads_[b].moment += (to_world<Dim>(&p_.position[i * Dim]) - about[b]).cross(f);
   }
+  if (settings_.symmetry_y)
+    for (std::size_t b = 0; b < bodies_.size(); ++b)
+      loads_[b] = whole_body_load(loads_[b], about[b], *settings_.symmetry_y);
   // advance each body and place its particles rigidly
   std::vector<RigidPose> poses(bodies_.size());
   std::vector<bool> moving(bodies_.size(), false);
@@ -342,16 +416,21 @@ void Simulation::step_impl() {
   const auto g = settings_.gravity;
   const double rho0 = settings_.eos.rho0;
   constexpr int kFluid = static_cast<int>(ParticleKind::fluid);
+  PhaseClock clock;
 
   // predictor: rates at t_n, then half a step (on the list of an earlier step while it covers)
   if (mdbc()) place_ghosts<Dim>();
-  if (!list_still_covers<Dim>()) sort_by_cell<Dim>(false);
+  const bool covers_n = list_still_covers<Dim>();
+  clock.lap(times_.integrate);
+  if (!covers_n) sort_by_cell<Dim>(false);
+  clock.lap(times_.neighbours);
   compute_rates<Dim>();
+  clock.lap(times_.rates);
   const double dt = time_step<Dim>();
   const double half = 0.5 * dt;
-  position_n_ = p_.position;
-  velocity_n_ = p_.velocity;
-  density_n_ = p_.density;
+  parallel_copy(p_.position, position_n_);
+  parallel_copy(p_.velocity, velocity_n_);
+  parallel_copy(p_.density, density_n_);
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const double rho = p_.density[i] + half * density_rate_[i];
@@ -366,13 +445,20 @@ void Simulation::step_impl() {
       p_.density[i] = std::max(rho, rho0);  // walls never pull fluid
     }
   }
+  clock.lap(times_.integrate);
   move_bodies<Dim>(Stage::predictor, dt);
+  clock.lap(times_.bodies);
   for (auto& e : effects_) e->after_update(Stage::predictor, time_, dt, p_);
+  clock.lap(times_.effects);
 
   // corrector: rates at t_n + dt/2, full step from t_n
   if (mdbc()) place_ghosts<Dim>();
-  if (!list_still_covers<Dim>()) sort_by_cell<Dim>(true);
+  const bool covers_half = list_still_covers<Dim>();
+  clock.lap(times_.integrate);
+  if (!covers_half) sort_by_cell<Dim>(true);
+  clock.lap(times_.neighbours);
   compute_rates<Dim>();
+  clock.lap(times_.rates);
   bool finite = true;
 #pragma omp parallel for schedule(static) if (n > kParallelMin) reduction(&& : finite)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
@@ -393,8 +479,11 @@ void Simulation::step_impl() {
       p_.density[i] = std::max(rho, rho0);
     }
   }
+  clock.lap(times_.integrate);
   move_bodies<Dim>(Stage::corrector, dt);
+  clock.lap(times_.bodies);
   for (auto& e : effects_) e->after_update(Stage::corrector, time_, dt, p_);
+  clock.lap(times_.effects);
 
   time_ += dt;
   last_dt_ = dt;

@@ -6,12 +6,14 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "sph/bodies/body_motion.hpp"
 #include "sph/core/cell_list.hpp"
+#include "sph/core/mirror_halo.hpp"
 #include "sph/core/neighbour_list.hpp"
 #include "sph/core/pair_loop.hpp"
 #include "sph/core/particle_effect.hpp"
@@ -42,6 +44,9 @@ struct SolverSettings {
   double dt_floor_factor = 0.05;                     // dt >= dt_floor_factor h / c0
   std::array<double, 3> grid_lower{}, grid_upper{};  // region the cell grid covers
   BoundaryCondition boundary = BoundaryCondition::dbc;
+  // 3D: a symmetry plane y = *symmetry_y (sph/core/mirror_halo.hpp); the particles are the half
+  // y > *symmetry_y, and body loads are those of the whole symmetric body
+  std::optional<double> symmetry_y;
   double mass() const;  // rho0 dp^dim, the same for every particle
 };
 
@@ -51,6 +56,17 @@ struct Body {
   std::int64_t first_id = 0;
   std::size_t count = 0;
   std::unique_ptr<BodyMotion> motion;
+};
+
+// Wall time a simulation has spent in each part of its steps (s), for the run summary and the
+// benchmarks: what a faster step has to attack, and what stays serial.
+struct StepTimes {
+  double neighbours = 0.0;  // cell sort, neighbour list (and mDBC ghost list) builds
+  double rates = 0.0;       // EOS, pair loop (and mDBC boundary densities)
+  double integrate = 0.0;   // time step, predictor and corrector updates, list coverage test
+  double bodies = 0.0;      // body loads and rigid placement
+  double effects = 0.0;     // damping and relaxation zones, wave makers
+  double total() const { return neighbours + rates + integrate + bodies + effects; }
 };
 
 // Checkpointable state, by name (the layout of sph/io's Checkpoint).
@@ -80,12 +96,16 @@ class Simulation {
   long long steps() const { return step_; }
   long long neighbour_list_builds() const { return list_builds_; }  // re-sorts included
   double last_dt() const { return last_dt_; }
+  const StepTimes& step_times() const { return times_; }
   const SolverSettings& settings() const { return settings_; }
   const Particles& particles() const { return p_; }  // current, cell-sorted order
   std::size_t fluid_count() const { return fluid_count_; }
   std::vector<double> pressures() const;  // EOS of the current densities
   const std::vector<Body>& bodies() const { return bodies_; }
-  // Fluid load on a body at the last corrector (zero if the body neither moves nor needs it).
+  // With a symmetry plane: the mirror images of the particles near it (empty otherwise).
+  const MirrorHalo& mirror_halo() const { return halo_; }
+  // Fluid load on a body at the last corrector (zero if the body neither moves nor needs it);
+  // with a symmetry plane, the load on the whole symmetric body.
   const BodyLoad& body_load(std::size_t b) const { return loads_[b]; }
 
   SimulationState save() const;
@@ -117,6 +137,7 @@ class Simulation {
   double time_ = 0.0, last_dt_ = 0.0;
   long long step_ = 0;
   bool any_body_needs_load_ = false;
+  StepTimes times_;
 
   // Skin of the neighbour list: two particles can approach by 2 max|x - x_n| within a step.
   double skin() const { return 0.1 * settings_.h; }
@@ -124,6 +145,7 @@ class Simulation {
   CellList<2> cells2_;
   CellList<3> cells3_;
   NeighbourList neighbours_;
+  MirrorHalo halo_;  // symmetry plane only
   PairScratch pair_scratch_;
   // positions the neighbour list was built on: it holds every pair within 2h until some
   // particle has moved half a skin from there (then re-sort and rebuild); empty = no list yet
@@ -143,6 +165,7 @@ class Simulation {
   std::vector<double> position_n_, velocity_n_, density_n_;  // state at t_n during a step
   std::vector<double> reference_position_;  // by id, dim per particle: body particles at t = 0
   std::vector<std::uint32_t> fluid_prefix_;
+  std::vector<std::uint32_t> load_particles_;  // sorted slots of the particles bodies sum loads of
   std::vector<std::size_t> order_;
   std::vector<double> scratch_real_;
   std::vector<std::int64_t> scratch_int64_;

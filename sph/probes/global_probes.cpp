@@ -38,8 +38,10 @@ void EnergyProbe::measure(const Simulation& sim, std::vector<double>& values) co
       potential -= m * g[d] * p.position[i * dim + d];
     }
   }
-  values.push_back(kinetic);
-  values.push_back(potential);
+  // with a symmetry plane, of the whole symmetric domain (the mirror half has the same energies)
+  const double whole = sim.settings().symmetry_y ? 2.0 : 1.0;
+  values.push_back(whole * kinetic);
+  values.push_back(whole * potential);
 }
 
 std::vector<ProbeChannel> DensityRangeProbe::channels() const {

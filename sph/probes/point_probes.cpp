@@ -36,6 +36,16 @@ void SurfaceElevationProbe::measure(const Simulation& sim, std::vector<double>& 
       off2.push_back(d2);
       z.push_back(p.position[i * dim + dim - 1]);
     }
+    // with a symmetry plane, the particle's mirror image counts as well (3D only)
+    if (s.symmetry_y) {
+      const double dx = p.position[i * dim] - xy_[0];
+      const double dy = 2.0 * *s.symmetry_y - p.position[i * dim + 1] - xy_[1];
+      const double m2 = dx * dx + dy * dy;
+      if (m2 < support * support) {
+        off2.push_back(m2);
+        z.push_back(p.position[i * dim + dim - 1]);
+      }
+    }
   }
   // sample the mass sum from the top down; the first sample at or above half rho0 is the surface
   const double half = 0.5 * s.eos.rho0;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -37,8 +38,10 @@ struct Axis {
 };
 
 // Visits the tank wall particles (floor, side walls, optional lid) in a fixed order.
+// With a symmetry plane at the tank's lower y there is no wall on that side (open_lower_y).
 template <class Fn>
-void for_each_wall_point(int dim, const Box& tank, double dp, long long layers, bool lid, Fn&& fn) {
+void for_each_wall_point(int dim, const Box& tank, double dp, long long layers, bool lid,
+                         bool open_lower_y, Fn&& fn) {
   std::array<Axis, 3> axis;
   std::array<long long, 3> first{0, 0, 0}, last{1, 1, 1};  // k in [first, last)
   for (int d = 0; d < dim; ++d) {
@@ -50,6 +53,7 @@ void for_each_wall_point(int dim, const Box& tank, double dp, long long layers, 
   }
   const int up = dim - 1;
   if (!lid) last[up] = axis[up].inside;
+  if (open_lower_y && dim == 3) first[1] = 0;
   for (long long k = first[2]; k < last[2]; ++k)
     for (long long j = first[1]; j < last[1]; ++j)
       for (long long i = first[0]; i < last[0]; ++i) {
@@ -77,6 +81,49 @@ bool boxes_overlap(int dim, const std::array<double, 3>& alo, const std::array<d
   return true;
 }
 
+// With a symmetry plane y = y0 a body is simulated as its half y > y0; the mirror images supply
+// the rest. A body that reaches below the plane must be symmetric about it (its particles there
+// the mirrors of those above), so that the half and its mirror are the body the scene describes;
+// no particle may lie on the plane (it would be its own image, counted twice).
+void keep_half_body(BodyParticles& body, double y0, double dp, const Section& section) {
+  const std::size_t n = body.position.size() / 3;
+  const double tol = 1e-6 * dp;
+  auto key = [tol](double x, double y, double z) {
+    return std::array<long long, 3>{std::llround(x / tol), std::llround(y / tol),
+                                    std::llround(z / tol)};
+  };
+  std::set<std::array<long long, 3>> above;
+  std::vector<std::array<double, 3>> below;
+  std::vector<double> half;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double* x = &body.position[3 * k];
+    if (std::abs(x[1] - y0) < tol)
+      section.fail("shape", fmt::format("a particle of the body lies on the symmetry plane y = "
+                                        "{:.6g} m (at x = {:.6g}, z = {:.6g}): put the plane "
+                                        "between two lattice planes",
+                                        y0, x[0], x[2]));
+    if (x[1] > y0) {
+      above.insert(key(x[0], x[1], x[2]));
+      half.insert(half.end(), x, x + 3);
+    } else {
+      below.push_back({x[0], x[1], x[2]});
+    }
+  }
+  if (half.empty()) section.fail("shape", "the body lies below the symmetry plane");
+  if (!below.empty()) {
+    bool symmetric = below.size() * 2 == n;
+    for (std::size_t k = 0; symmetric && k < below.size(); ++k)
+      symmetric = above.count(key(below[k][0], 2.0 * y0 - below[k][1], below[k][2])) > 0;
+    if (!symmetric)
+      section.fail("shape",
+                   fmt::format("the body is not symmetric about the symmetry plane y = {:.6g} m "
+                               "(its particles below the plane are not the mirrors of those "
+                               "above)",
+                               y0));
+  }
+  body.position = std::move(half);
+}
+
 }  // namespace
 
 Scene build_scene(input::Dictionary& dictionary) {
@@ -95,6 +142,13 @@ Scene build_scene(input::Dictionary& dictionary) {
   const double h = coefh * std::sqrt(static_cast<double>(dim)) * dp;
   const long long max_particles = domain.integer("max_particles", 5'000'000, Range::positive());
   const std::string boundary = domain.choice("boundary", {"dbc", "mdbc"}, "dbc");
+  // a symmetry plane at the tank's lower y (sph/core/mirror_halo.hpp): the scene is the half tank
+  const bool symmetry = domain.choice("symmetry", {"none", "y"}, "none") == "y";
+  if (symmetry && dim != 3) domain.fail("symmetry", "a symmetry plane needs dim = 3");
+  if (symmetry && boundary == "mdbc")
+    domain.fail("symmetry",
+                "works with boundary = 'dbc' only (mDBC ghost nodes near the plane "
+                "would miss the mirrored fluid)");
 
   // ---- tank ----
   Section tank = root.section("tank");
@@ -171,6 +225,7 @@ Scene build_scene(input::Dictionary& dictionary) {
   ctx.tank = scene.tank;
   ctx.eos = TaitEos{rho0, c0, gamma};
   ctx.gravity = vec3(gravity_v);
+  if (symmetry) ctx.symmetry_y = tank_lo[1];
 
   // ---- bodies ----
   struct PendingBody {
@@ -187,6 +242,7 @@ Scene build_scene(input::Dictionary& dictionary) {
       if (other.name == pb.name) b.fail("name", fmt::format("a body named '{}' exists", pb.name));
     pb.particles = build_body_particles(b.string("shape"), b, ctx);
     pb.motion = build_body_motion(b.string("motion", "fixed"), b, ctx);
+    if (symmetry) keep_half_body(pb.particles, tank_lo[1], dp, b);
     if (pb.particles.check_fluid_overlap)
       for (std::size_t k = 0; k < blocks.size(); ++k)
         if (boxes_overlap(dim, blocks[k].lower, blocks[k].upper, pb.particles.solid_lower,
@@ -266,12 +322,13 @@ Scene build_scene(input::Dictionary& dictionary) {
   settings.cfl = time.number("cfl", 0.2, Range::open_closed(0.0, 1.0));
   settings.dt_floor_factor = time.number("dt_floor", 0.05, Range::closed(0.0, 1.0));
   settings.boundary = boundary == "mdbc" ? BoundaryCondition::mdbc : BoundaryCondition::dbc;
+  settings.symmetry_y = ctx.symmetry_y;
 
   dictionary.check_all_used();
 
   // ---- the particle budget, before any particle is made ----
   long long count = 0;
-  for_each_wall_point(dim, scene.tank, dp, layers, lid, [&](const double*) { ++count; });
+  for_each_wall_point(dim, scene.tank, dp, layers, lid, symmetry, [&](const double*) { ++count; });
   for (const auto& b : blocks) count += b.count[0] * b.count[1] * b.count[2];
   for (const auto& b : pending) count += static_cast<long long>(b.particles.position.size() / udim);
   if (count > max_particles)
@@ -312,7 +369,7 @@ Scene build_scene(input::Dictionary& dictionary) {
     // wall particles under a fluid block start at the block's hydrostatic density, so the
     // water does not first sink into the walls to compress them
     const double reach = layers * dp;
-    for_each_wall_point(dim, scene.tank, dp, layers, lid, [&](const double* x) {
+    for_each_wall_point(dim, scene.tank, dp, layers, lid, symmetry, [&](const double* x) {
       double rho = rho0;
       for (const auto& b : blocks) {
         if (!b.hydrostatic) continue;

@@ -15,7 +15,8 @@ struct SceneContext {
   Box tank;  // tank interior
   TaitEos eos;
   std::array<double, 3> gravity{};
-  double mass() const;  // of one particle
+  std::optional<double> symmetry_y;  // [domain] symmetry = "y": the plane y = tank.lower[1]
+  double mass() const;               // of one particle
 };
 
 // A body's boundary particles, positions interleaved (dim per particle), before they join the

@@ -130,7 +130,9 @@ def run_wec(args, scene, dp, threads, end_time):
                 particle_steps_per_s=particles * steps / wall,
                 pairs_per_s=(pairs / wall) if pairs else None,
                 pairs_per_particle_step=(pairs / (particles * steps)) if pairs else None,
-                pairs_source=pairs_source, command=' '.join(cmd))
+                pairs_source=pairs_source, command=' '.join(cmd),
+                phases={k[len('step_seconds_'):]: float(v) for k, v in attrs.items()
+                        if k.startswith('step_seconds_')})
 
 
 def median_of(runs, key):

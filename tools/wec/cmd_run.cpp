@@ -186,6 +186,20 @@ int run_scene(const RunOptions& opt) {
   writer->set_attribute("wall_seconds", wall_before + wall);  // every sitting of the run
   writer->set_attribute("threads", static_cast<double>(threads));
   writer->set_attribute("particle_steps_per_second", rate);
+  // where this sitting's step time went (sph::StepTimes), for benchmarks and slow-run questions
+  const sph::StepTimes& parts = sim.step_times();
+  const std::pair<const char*, double> phases[] = {{"neighbours", parts.neighbours},
+                                                   {"rates", parts.rates},
+                                                   {"integrate", parts.integrate},
+                                                   {"bodies", parts.bodies},
+                                                   {"effects", parts.effects}};
+  std::string split;
+  for (const auto& [name, seconds] : phases) {
+    writer->set_attribute(fmt::format("step_seconds_{}", name), seconds);
+    if (parts.total() > 0.0)
+      split += fmt::format("{}{} {:.1f}%", split.empty() ? "" : ", ", name,
+                           100.0 * seconds / parts.total());
+  }
   writer->flush();
   const auto last = scene.probes.measure(sim);
   std::string finals;
@@ -201,6 +215,8 @@ int run_scene(const RunOptions& opt) {
       threads == 1 ? "" : "s", rate, sim.particles().size(), dir.c_str(), writer->rows(),
       writer->snapshots(), dir.c_str(), dir.c_str(),
       finals.empty() ? "" : " Last values: ", (finals + (finals.empty() ? "" : ".")).c_str());
+  if (!opt.quiet && !split.empty())
+    std::printf("Step time (%.1f s): %s.\n", parts.total(), split.c_str());
   if (stopped_by) {
     std::printf("Stopped by signal %d; continue with: wec run %s --resume %s\n", stopped_by,
                 opt.scene.c_str(), dir.c_str());

@@ -116,7 +116,7 @@ Rates run_loop(const Cloud<Dim>& c, const PairModel& model, int threads) {
   PairInput in = input_of(c);
   PairOutput out{r.drho.data(), r.acc.data(), r.visc.data()};
   PairScratch scratch;
-  select_pair_loop<Dim>(model)(c.list, in, model, scratch, out);
+  select_pair_loop<Dim>(model)(c.list, in, model, scratch, out, nullptr);
   omp_set_num_threads(before);
   return r;
 }

@@ -1,0 +1,166 @@
+// The symmetry plane ([domain] symmetry = "y", sph/core/mirror_halo.hpp) on whole scenes: the half
+// tank gives the whole tank's series (a body cut by the plane reports the whole body's motion and
+// loads), and scenes that are not symmetric are refused before any work.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "sph/input/parameter_dictionary.hpp"
+#include "tests/sph/scene_run.hpp"
+
+using namespace wec::sph;
+namespace input = wec::input;
+
+namespace {
+
+std::string replace_all(std::string text, const std::string& from, const std::string& to) {
+  for (std::size_t at = text.find(from); at != std::string::npos;
+       at = text.find(from, at + to.size()))
+    text.replace(at, from.size(), to);
+  return text;
+}
+
+Scene scene_from(const std::string& text, const std::vector<std::string>& sets = {}) {
+  auto d = input::Dictionary::from_string(text, "scene.toml");
+  for (const auto& s : sets) d->set(s);
+  return build_scene(*d);
+}
+
+// The half tank of a scene symmetric about y = y_mid: its lower y (tank and fluid) moved to
+// the plane, which the scene then declares.
+std::string half_of(const std::string& whole, const std::string& lower_y,
+                    const std::string& plane_y) {
+  std::string half = replace_all(whole, ", " + lower_y + ", ", ", " + plane_y + ", ");
+  return replace_all(half, "[domain]\n", "[domain]\nsymmetry = \"y\"\n");
+}
+
+// max |a - b| over the series, relative to the range of a
+double relative_gap(const std::vector<double>& a, const std::vector<double>& b) {
+  const auto [lo, hi] = std::minmax_element(a.begin(), a.end());
+  double gap = 0.0;
+  for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k)
+    gap = std::max(gap, std::abs(a[k] - b[k]));
+  return gap / std::max(*hi - *lo, 1e-300);
+}
+
+}  // namespace
+
+// The 3D dam break between two side walls is symmetric about the tank's middle plane: the half
+// with the plane follows the whole (front, energies) and keeps its fluid in the tank.
+TEST(SymmetryPlane, HalfDamBreakFollowsTheWhole) {
+  scenetest::SingleThread one_thread;
+  const double a = 0.05715, dp = a / 8.0, t_end = 0.06;
+  const std::string whole = scenetest::read_text(scenetest::case_file("dam_break_3d.toml"));
+  // the tank is y in [0, a]: the plane at a/2
+  const std::string half =
+      replace_all(replace_all(whole, "lower = [0.0, 0.0, 0.0]", "lower = [0.0, 0.028575, 0.0]"),
+                  "[domain]\n", "[domain]\nsymmetry = \"y\"\n");
+  // dp to the last digit: the tank must hold a whole number of spacings either side of the plane
+  const std::string set = fmt::format("domain.dp={:.17g}", dp);
+  Scene w = scene_from(whole, {set}), h = scene_from(half, {set});
+  EXPECT_EQ(2 * h.simulation->fluid_count(), w.simulation->fluid_count());
+  std::size_t outside = 0;
+  const auto rw = scenetest::run(w, t_end, 0.005);
+  const auto rh = scenetest::run(h, t_end, 0.005, [&](const Simulation&) {
+    outside = std::max(outside, scenetest::fluid_outside_tank(h, 0.0));
+  });
+  EXPECT_EQ(outside, 0u);
+  ASSERT_EQ(rw.rows.size(), rh.rows.size());
+  const double front = relative_gap(rw.column("front_x"), rh.column("front_x"));
+  const double kinetic = relative_gap(rw.column("kinetic_energy"), rh.column("kinetic_energy"));
+  const double potential =
+      relative_gap(rw.column("potential_energy"), rh.column("potential_energy"));
+  std::printf("half vs whole dam break: front %.2e, kinetic %.2e, potential %.2e of range\n", front,
+              kinetic, potential);
+  // the half run is the whole run to round-off (the issue asks 1% of each range)
+  EXPECT_LT(front, 1e-8);
+  EXPECT_LT(kinetic, 1e-8);
+  EXPECT_LT(potential, 1e-8);
+  EXPECT_GT(rh.column("front_x").back(), 1.3 * a);  // the column collapsed
+}
+
+// The 3D float released from 0.1 rad with a PTO damper, at dp = 0.2 m: the shipped half tank
+// (cases/wavestar_decay_half_3d.toml) reports the whole tank's (cases/wavestar_decay_3d.toml)
+// pitch, fluid moment and PTO power.
+TEST(SymmetryPlane, HalfFloatDecayFollowsTheWhole) {
+  scenetest::SingleThread one_thread;
+  auto with_pto = [](const std::string& file) {
+    return replace_all(scenetest::read_text(scenetest::case_file(file)),
+                       "[effects.density_diffusion]",
+                       "[bodies.pto]\nkind = \"linear\"\nC = 2.0e4\nsupport = [3.402, 0.0, 2.518]\n"
+                       "arm_point = [3.11880307, 0.0, 1.976488051]\n\n"
+                       "[effects.density_diffusion]");
+  };
+  const std::string whole = with_pto("wavestar_decay_3d.toml");
+  const std::string half = with_pto("wavestar_decay_half_3d.toml");
+  const std::vector<std::string> sets{"domain.dp=0.2", "time.end=0.8"};
+  Scene w = scene_from(whole, sets), h = scene_from(half, sets);
+  EXPECT_EQ(2 * h.simulation->fluid_count(), w.simulation->fluid_count());
+  const auto rw = scenetest::run(w, 0.8, 0.02);
+  const auto rh = scenetest::run(h, 0.8, 0.02);
+  ASSERT_EQ(rw.rows.size(), rh.rows.size());
+  const auto theta = rw.column("float.theta");
+  EXPECT_LT(*std::min_element(theta.begin(), theta.end()), 0.05);  // it swung down
+  for (const char* c : {"float.theta", "float.moment_fluid", "float.pto_power"}) {
+    const double gap = relative_gap(rw.column(c), rh.column(c));
+    std::printf("half vs whole float decay: %s within %.2e of its range\n", c, gap);
+    EXPECT_LT(gap, 1e-8) << c;  // round-off (the issue asks 1% of the range)
+  }
+  // the whole body's load: no y force, no roll or yaw moment
+  for (const char* c : {"float.force_fluid_y", "float.moment_fluid_x", "float.moment_fluid_z"})
+    for (double v : rh.column(c)) EXPECT_EQ(v, 0.0) << c;
+}
+
+TEST(SymmetryPlane, RefusesScenesThatAreNotSymmetric) {
+  const std::string whole = scenetest::read_text(scenetest::case_file("wavestar_decay_3d.toml"));
+  const std::string half = half_of(whole, "-2.0", "0.0");
+  auto refused = [&](const std::string& text, const std::vector<std::string>& sets,
+                     const std::string& says) {
+    try {
+      scene_from(text, sets);
+      ADD_FAILURE() << "accepted; expected a refusal saying '" << says << "'";
+    } catch (const input::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+    }
+  };
+  const std::vector<std::string> coarse{"domain.dp=0.2"};
+  // the float off the plane: its particles below it are not the mirrors of those above
+  refused(replace_all(half, "sphere_centre = [5.0, 0.0, 0.1]", "sphere_centre = [5.0, 0.1, 0.1]"),
+          coarse, "not symmetric");
+  // a hinge axis across the plane, a CoG off it
+  refused(half, {"domain.dp=0.2", "bodies.float.hinge.axis=[1.0, 0.0, 0.0]"}, "along y");
+  refused(half, {"domain.dp=0.2", "bodies.float.cog=[4.802, 0.3, 0.394]"}, "symmetry plane");
+  // particles on the plane (a lattice whose points lie on it)
+  // (the float moved onto the plane y = 0.1 m, where the dp/2-centred lattice has points)
+  std::string on_plane = half_of(whole, "-2.0", "0.1");
+  for (const char* p : {"[5.0, 0.0, 0.1]", "[3.402, 0.0, 1.694]", "[4.802, 0.0, 0.394]"})
+    on_plane = replace_all(on_plane, p, replace_all(p, " 0.0,", " 0.1,"));
+  refused(on_plane, coarse, "a particle of the body lies on the symmetry plane");
+  // not in 2D, not with mDBC
+  const std::string dam2 = scenetest::read_text(scenetest::case_file("dam_break_2d.toml"));
+  refused(replace_all(dam2, "[domain]\n", "[domain]\nsymmetry = \"y\"\n"), {}, "dim = 3");
+  refused(half, {"domain.dp=0.2", "domain.boundary=mdbc"}, "dbc");
+}
+
+// A checkpoint of a half-tank run resumes bit-identically (the images are rebuilt from the
+// saved list positions).
+TEST(SymmetryPlane, ResumedHalfRunRepeatsTheUninterruptedOne) {
+  scenetest::SingleThread one_thread;
+  const std::string whole = scenetest::read_text(scenetest::case_file("dam_break_3d.toml"));
+  const std::string half =
+      replace_all(replace_all(whole, "lower = [0.0, 0.0, 0.0]", "lower = [0.0, 0.028575, 0.0]"),
+                  "[domain]\n", "[domain]\nsymmetry = \"y\"\n");
+  const std::vector<std::string> sets{fmt::format("domain.dp={:.17g}", 0.05715 / 8.0)};
+  Scene a = scene_from(half, sets), b = scene_from(half, sets);
+  for (int k = 0; k < 30; ++k) a.simulation->step();
+  b.simulation->restore(a.simulation->save());
+  for (int k = 0; k < 30; ++k) {
+    a.simulation->step();
+    b.simulation->step();
+  }
+  EXPECT_EQ(a.simulation->particles().position, b.simulation->particles().position);
+  EXPECT_EQ(a.simulation->particles().density, b.simulation->particles().density);
+}
