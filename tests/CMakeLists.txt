@@ -1,12 +1,7 @@
 # One test executable per library folder; tests/<lib>/ mirrors <lib>/.
 include(GoogleTest)
-# Published reference data (validation tables, the seed paper) live beside the repository in
-# ../shared, not in it; a test that compares against them fails naming the missing file.
-set(WECSPH_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "the project's shared reference data")
-if(NOT EXISTS "${WECSPH_SHARED_DIR}/validation")
-  message(WARNING "WECSPH_SHARED_DIR=${WECSPH_SHARED_DIR} has no validation/ folder: the tests "
-                  "that compare against published data will fail (pass -DWECSPH_SHARED_DIR=...)")
-endif()
+# Published reference tables the tests compare against live in data/validation/ (each file names
+# its source in its header); nothing outside the repository is read.
 function(wecsph_add_test_dir dir)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
   if(NOT srcs)
@@ -15,7 +10,6 @@ function(wecsph_add_test_dir dir)
   add_executable(test_${dir} ${srcs})
   target_link_libraries(test_${dir} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main wecsph_warnings)
   target_compile_definitions(test_${dir} PRIVATE WECSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-                                                 WECSPH_SHARED_DIR="${WECSPH_SHARED_DIR}"
                                                  WECSPH_WEC_EXE="$<TARGET_FILE:wec>")
   add_dependencies(test_${dir} wec)
   set(timeout 1500)
@@ -33,6 +27,13 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
            COMMAND_EXPAND_LISTS)
   set_tests_properties(PairLoop.Avx2CodeStaysInItsFile PROPERTIES LABELS sph)
 endif()
+# A clone needs nothing beside the repository: no file names a path outside it (the full check,
+# a fresh clone built and tested, is `bash tools/check_standalone.sh`, run by hand: a second
+# build would double CI's time).
+add_test(NAME Repository.NoFileNamesAPathBesideIt
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tools/check_standalone.sh --references
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(Repository.NoFileNamesAPathBesideIt PROPERTIES LABELS repository)
 wecsph_add_test_dir(rom wecsph::rom)
 wecsph_add_test_dir(calibration wecsph::calibration)
 # Long validation runs (convergence, fine resolutions): ctest -L validation.

@@ -6,7 +6,7 @@
     /usr/bin/python3 tools/make_linear_theory_device.py --dim 2    # cases/wavestar_2d.linear-theory.toml
     /usr/bin/python3 tools/make_linear_theory_device.py --check    # formula self-checks (run by ctest)
 
-3D (from ../shared/validation/hemisphere_hulme1982_added_mass_damping.csv, Hulme 1982):
+3D (from data/validation/hemisphere_hulme1982_added_mass_damping.csv, Hulme 1982):
   All wetted normals of a sphere pass through its centre, so the radiation and excitation forces act
   through the sphere centre and have no moment about it. (At the reference pose the water line of our
   float lies on the sphere, 0.1 m below the centre, so this holds for our float too.) A pitch rate θ'
@@ -55,7 +55,7 @@ import numpy as np
 
 RHO, G, DEPTH = 1000.0, 9.81, 3.0
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-CSV = os.path.join(ROOT, "..", "shared", "validation", "hemisphere_hulme1982_added_mass_damping.csv")
+CSV = os.path.join(ROOT, "data", "validation", "hemisphere_hulme1982_added_mass_damping.csv")
 
 # Device geometry: DeviceGeometry::wavestar_1to10() in sph/geometry/device_geometry.cpp.
 R = 0.5
@@ -225,7 +225,7 @@ def make_3d(path):
     prov.update({
         "mass": "seed §3.1: 220 kg, CoG (1.4, 0, -1.3) m from the pitch axis, 124.26 kg·m² (taken about the CoG; "
                 "the paper does not say about which point)",
-        "added_inertia": "Hulme (1982) floating hemisphere, surge and heave (../shared/validation/"
+        "added_inertia": "Hulme (1982) floating hemisphere, surge and heave (data/validation/"
                          "hemisphere_hulme1982_added_mass_damping.csv), combined at the sphere centre: "
                          "I_a = a11 dz² + a33 dx² with (dx, dz) = (1.598, -1.594) m the centre's offset from the "
                          "hinge. CAVEATS: Hulme's hemisphere is centred on the free surface (draught R, wall-sided "

@@ -161,7 +161,7 @@ def decay(a):
 
 def zhao(a):
     # the header line follows '#' comment lines (genfromtxt's names=True would read a comment)
-    with open(os.path.join(a.shared, "validation", "wedge_zhao1996_drop_30deg.csv")) as fh:
+    with open(os.path.join(a.data, "wedge_zhao1996_drop_30deg.csv")) as fh:
         lines = [ln.strip() for ln in fh if ln.strip() and not ln.startswith("#")]
     cols = lines[0].split(",")
     rows = [dict(zip(cols, ln.split(","))) for ln in lines[1:]]
@@ -281,7 +281,8 @@ def main():
     z.add_argument("run", nargs="+")
     z.add_argument("--label", nargs="+", default=None, help="legend labels, one per run")
     z.add_argument("--keel-z0", type=float, default=0.02, help="initial keel height above the water (m)")
-    z.add_argument("--shared", default=os.path.join(os.path.dirname(__file__), "..", "..", "shared"))
+    z.add_argument("--data", default=os.path.join(os.path.dirname(__file__), "..", "data", "validation"),
+                   help="folder of the reference tables")
     z.add_argument("--out")
     fo = sub.add_parser("forced")
     fo.add_argument("run", nargs="+")

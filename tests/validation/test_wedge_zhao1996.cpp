@@ -1,6 +1,6 @@
 // Validation (ctest -L validation): the free drop of the 30-degree wedge of Zhao, Faltinsen &
 // Aarsnes (1996) (cases/wedge_drop_zhao1996_2d.toml, boundary layers along the sides) against
-// ../shared/validation/wedge_zhao1996_drop_30deg.csv, before flow separation (t < 14 ms after keel
+// data/validation/wedge_zhao1996_drop_30deg.csv, before flow separation (t < 14 ms after keel
 // contact):
 //  - the drop velocity within 15% of the measured one (2.5 <= t < 14 ms);
 //  - for 5 <= t < 14 ms the vertical force on the 0.2 m measuring section (0.2 m x the per-metre
@@ -34,7 +34,8 @@ struct Row {
 };
 
 std::vector<Row> zhao_data() {
-  std::ifstream in(std::string(WECSPH_SHARED_DIR) + "/validation/wedge_zhao1996_drop_30deg.csv");
+  std::ifstream in(std::string(WECSPH_SOURCE_DIR) +
+                   "/data/validation/wedge_zhao1996_drop_30deg.csv");
   std::vector<Row> rows;
   std::string line;
   bool header = true;

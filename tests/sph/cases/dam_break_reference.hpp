@@ -1,5 +1,5 @@
 #pragma once
-// Martin & Moyce (1952) n^2 = 2 surge-front data (../shared/validation), and the comparison of an
+// Martin & Moyce (1952) n^2 = 2 surge-front data (data/validation), and the comparison of an
 // SPH front series with it.
 #include <fstream>
 #include <sstream>
@@ -14,7 +14,8 @@ struct FrontPoint {
 
 // Every Martin & Moyce n^2 = 2 point in the file (all digitisations; not the Lobovsky column).
 inline std::vector<FrontPoint> martin_moyce_n2_2() {
-  std::ifstream in(std::string(WECSPH_SHARED_DIR) + "/validation/dambreak_martin_moyce_1952.csv");
+  std::ifstream in(std::string(WECSPH_SOURCE_DIR) +
+                   "/data/validation/dambreak_martin_moyce_1952.csv");
   std::vector<FrontPoint> out;
   std::string line;
   while (std::getline(in, line)) {

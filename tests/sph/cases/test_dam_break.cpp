@@ -35,8 +35,10 @@ TEST(DamBreak2D, SurgeFrontFollowsMartinMoyce) {
     Z.push_back(front[k] / a);
   }
   double worst_early = 0, worst_window = 0, most_behind = 0;
+  std::size_t compared = 0;
   for (const auto& pt : scenetest::martin_moyce_n2_2()) {
     if (pt.T < 0.5 || pt.T > 3.0) continue;
+    ++compared;
     const double dev = scenetest::interpolate(T, Z, pt.T) / pt.Z - 1.0;
     std::printf("T = %.3f  Z/a: data %.3f  sph %.3f  (%+.1f%%)\n", pt.T, pt.Z,
                 scenetest::interpolate(T, Z, pt.T), 100 * dev);
@@ -50,6 +52,8 @@ TEST(DamBreak2D, SurgeFrontFollowsMartinMoyce) {
       "dam break a = 30 dp: worst deviation %+.1f%% over 1.5 <= T <= 3, %+.1f%% over "
       "0.5 <= T < 1.5, most behind %+.1f%%\n",
       100 * worst_window, 100 * worst_early, 100 * most_behind);
+  // the table's 26 points in 0.5 <= T <= 3 (none read: the file is missing or malformed)
+  EXPECT_EQ(compared, 26u);
   EXPECT_LE(std::abs(worst_window), 0.15);
   EXPECT_GE(most_behind, -0.05);
   EXPECT_EQ(worst_outside, 0u);

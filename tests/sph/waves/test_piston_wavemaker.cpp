@@ -13,9 +13,10 @@
 using namespace wec::waves;
 
 namespace {
-// The row h, T, H of the shared wave-maker table: {S0, X2}.
+// The row h, T, H of the wave-maker table (data/validation/): {S0, X2}.
 std::pair<double, double> table_row(double h, double T, double H) {
-  std::ifstream in(std::string(WECSPH_SHARED_DIR) + "/validation/waves_wavemaker_theory_table.csv");
+  std::ifstream in(std::string(WECSPH_SOURCE_DIR) +
+                   "/data/validation/waves_wavemaker_theory_table.csv");
   std::string line;
   while (std::getline(in, line)) {
     if (line.empty() || line[0] == '#' || line[0] == 'h') continue;

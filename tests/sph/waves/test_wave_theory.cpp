@@ -18,9 +18,10 @@ struct TableRow {
   double h, T, H, k, L, kh, c, cg, m1, S0, X2, a2;
 };
 
-// Rows of shared/validation/waves_wavemaker_theory_table.csv (comment lines start with '#').
+// Rows of data/validation/waves_wavemaker_theory_table.csv (comment lines start with '#').
 std::vector<TableRow> theory_table() {
-  std::ifstream in(std::string(WECSPH_SHARED_DIR) + "/validation/waves_wavemaker_theory_table.csv");
+  std::ifstream in(std::string(WECSPH_SOURCE_DIR) +
+                   "/data/validation/waves_wavemaker_theory_table.csv");
   EXPECT_TRUE(in.good());
   std::vector<TableRow> rows;
   std::string line;
