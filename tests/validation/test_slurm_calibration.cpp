@@ -8,6 +8,9 @@
 //      `wec run` checkpoints) leaves the plan unfinished; running the command again resubmits that
 //      run alone, which continues from its checkpoint, collects the others and writes the file,
 //      again the local plan's.
+//   3. A spot-check run longer than its task's time limit (sbatch --time=1): Slurm stops it
+//      (SIGTERM at the limit: `wec run` checkpoints), the command names the task and exits 1; the
+//      same command with a longer limit continues the run from its checkpoint and finishes.
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -183,4 +186,43 @@ TEST(SlurmCalibration, RerunAfterACancelledTaskFinishesThePlan) {
       << read(local_log);
   EXPECT_EQ(without_executor(dir.file("slurm.sph.toml")),
             without_executor(dir.file("local.sph.toml")));
+}
+
+TEST(SlurmSpotcheck, ATaskStoppedAtItsTimeLimitContinuesFromItsCheckpoint) {
+  TempDir dir("slurm_timeout");
+  start_slurm(dir);
+  const std::string src = WECSPH_SOURCE_DIR;
+  // one SPH run of the shipped 2D spot-check tank at dp = 0.1 m, 100 s simulated: several
+  // minutes of wall, past a 1 min limit (enforced within 30 s of it)
+  const std::string cmd = "spotcheck " + src + "/cases/wavestar_2d_coarse.sph.toml --scene " + src +
+                          "/cases/wavestar_pto_relax_2d.toml --wave regular --H 0.1 --T 2.4 "
+                          "--factors 1 --end-time 100 --periods 2 --threads 1 --no-plot --out " +
+                          dir.file("sc") + " --executor slurm --poll 2";
+  const std::string log1 = dir.file("first.txt");
+  EXPECT_EQ(run_wec(cmd + " --sbatch '--time=1'", log1), 1) << read(log1);
+  const std::string text1 = read(log1);
+  EXPECT_NE(text1.find("0 done, 0 running, 0 pending, 1 failed of 1"), std::string::npos) << text1;
+  EXPECT_NE(text1.find("rerun the command to resubmit it (it continues from its checkpoint)"),
+            std::string::npos)
+      << text1;
+  EXPECT_FALSE(fs::exists(dir.file("sc/spotcheck.json")));
+  fs::path run;
+  for (const auto& e : fs::directory_iterator(dir.file("sc/runs")))
+    if (e.is_directory() && e.path().filename().string().rfind("C", 0) == 0) run = e.path();
+  ASSERT_FALSE(run.empty());
+  const auto stopped = wec::calibration::read_run_record(run.string());
+  ASSERT_FALSE(stopped.finished());
+  ASSERT_GT(stopped.time.back(), 1.0);
+  EXPECT_NE(read((run / "run.log").string()).find("Stopped by signal 15"), std::string::npos);
+
+  const std::string log2 = dir.file("second.txt");
+  ASSERT_EQ(run_wec(cmd + " --sbatch '--time=30'", log2), 0) << read(log2);
+  const std::string run_log = read((run / "run.log").string());
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(run_log, m, std::regex(R"(\nRan \S+ from t = ([0-9.]+) s)")))
+      << run_log;
+  EXPECT_NEAR(std::stod(m[1]), stopped.time.back(), 0.02) << run_log;
+  EXPECT_TRUE(wec::calibration::read_run_record(run.string()).finished());
+  const std::string json = read(dir.file("sc/spotcheck.json"));
+  EXPECT_NE(json.find("\"executor\": \"slurm: job array"), std::string::npos) << json;
 }
