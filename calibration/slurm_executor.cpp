@@ -74,7 +74,12 @@ void write_marker(const std::string& dir, const std::string& id) {
 std::map<std::string, std::string> queued_tasks() {
   // %i: JOBID_TASKID for an array task, pending or running (%A_%a names a running task by its own
   // job id, and a pending one's task as "(null)")
-  const Captured c = capture("squeue --me --noheader --array --format='%i %T'");
+  Captured c;
+  for (int attempt = 0; attempt < 3; ++attempt) {  // a busy controller may time out once
+    if (attempt) std::this_thread::sleep_for(std::chrono::seconds(5));
+    c = capture("squeue --me --noheader --array --format='%i %T'");
+    if (c.status == 0) break;
+  }
   if (c.status != 0)
     throw CalibrationError(
         fmt::format("squeue failed (status {}): {}", c.status, trimmed(c.output)));
