@@ -102,10 +102,12 @@ CaptureWidth capture_width_irregular(double P, double D,
   CaptureWidth c{0, 0, 0, 0};
   for (const auto& k : components) {
     const double e = w.density * w.gravity * 0.5 * k.amplitude * k.amplitude;  // J/m²
-    const double T = 2 * std::numbers::pi / k.omega;
     c.incident_deep += e * w.gravity / (2 * k.omega);
-    c.incident_finite +=
-        e * waves::RegularWave{1.0, T, w.depth, w.gravity, w.density}.group_velocity();
+    // c_g = ω/(2k) (1 + 2kh / sinh 2kh) with the component's own k (as RegularWave computes it,
+    // without solving the dispersion relation again)
+    const double kh = k.k * w.depth;
+    const double ratio = !std::isfinite(kh) || kh > 350.0 ? 0.0 : 2.0 * kh / std::sinh(2.0 * kh);
+    c.incident_finite += e * 0.5 * k.omega / k.k * (1.0 + ratio);
   }
   c.cwr_deep = P / (D * c.incident_deep);
   c.cwr_finite = P / (D * c.incident_finite);
@@ -221,8 +223,39 @@ CaptureWidth RegularPowerProblem::capture_width(double P) const {
   return capture_width_regular(P, device_.diameter(), H_, T_, device_.water);
 }
 
+std::vector<waves::WaveComponent> IrregularPowerProblem::sea_components(const Device& device,
+                                                                        double Hs, double Tp,
+                                                                        const IrregularOptions& o) {
+  if (!(o.record_periods >= 1) || !(o.ramp_periods >= 0))
+    throw input::InputError("irregular record: record_periods must be >= 1, ramp_periods >= 0");
+  const double total = (o.ramp_periods + o.record_periods) * Tp;
+  // equal-width bins over [0.5, 4] ωp: the sea repeats after 2π/Δω = n Tp / 3.5
+  const double band = waves::irregular_band_high - waves::irregular_band_low;
+  const int n = o.components > 0
+                    ? o.components
+                    : std::max(64, static_cast<int>(std::ceil(1.05 * band * total / Tp)));
+  return waves::irregular_sea(Hs, Tp, o.gamma, device.water.depth, n, o.seed, device.water.gravity);
+}
+
+namespace {
+std::vector<waves::WaveComponent> scaled_sea(std::vector<waves::WaveComponent> sea, double Hs) {
+  for (auto& c : sea) c.amplitude *= Hs;
+  return sea;
+}
+}  // namespace
+
 IrregularPowerProblem::IrregularPowerProblem(const Device& device, const Fidelity& fidelity,
                                              double Hs, double Tp, const IrregularOptions& o,
+                                             std::shared_ptr<const RadiationStateSpace> memory)
+    : IrregularPowerProblem(device, fidelity, Hs, Tp,
+                            (check_wave(Hs, Tp, device, o.allow_breaking, "--Hs", "--Tp"),
+                             sea_components(device, 1.0, Tp, o)),
+                            o, std::move(memory)) {}
+
+IrregularPowerProblem::IrregularPowerProblem(const Device& device, const Fidelity& fidelity,
+                                             double Hs, double Tp,
+                                             const std::vector<waves::WaveComponent>& unit_sea,
+                                             const IrregularOptions& o,
                                              std::shared_ptr<const RadiationStateSpace> memory)
     : device_(device),
       fidelity_(fidelity),
@@ -234,13 +267,7 @@ IrregularPowerProblem::IrregularPowerProblem(const Device& device, const Fidelit
   if (!(o.record_periods >= 1) || !(o.ramp_periods >= 0))
     throw input::InputError("irregular record: record_periods must be >= 1, ramp_periods >= 0");
   const double total = (o.ramp_periods + o.record_periods) * Tp;
-  // equal-width bins over [0.5, 4] ωp: the sea repeats after 2π/Δω = n Tp / 3.5
-  const double band = waves::irregular_band_high - waves::irregular_band_low;
-  const int n = o.components > 0
-                    ? o.components
-                    : std::max(64, static_cast<int>(std::ceil(1.05 * band * total / Tp)));
-  components_ =
-      waves::irregular_sea(Hs, Tp, o.gamma, device.water.depth, n, o.seed, device.water.gravity);
+  components_ = scaled_sea(unit_sea, Hs);
   const double wp = 2 * std::numbers::pi / Tp;
   linear_ = linearise(device, wp);
   excitation_ = Excitation::irregular(device.hydro, components_, device.geometry.sphere_centre.x(),

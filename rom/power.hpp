@@ -135,6 +135,15 @@ class IrregularPowerProblem {
   IrregularPowerProblem(const Device& device, const Fidelity& fidelity, double Hs, double Tp,
                         const IrregularOptions& options = {},
                         std::shared_ptr<const RadiationStateSpace> memory = nullptr);
+  // The same with the sea given: `unit_sea` = sea_components(device, 1, Tp, options), scaled
+  // here by Hs (a_i ∝ Hs), so a power matrix draws each Tp's sea once for all its Hs.
+  IrregularPowerProblem(const Device& device, const Fidelity& fidelity, double Hs, double Tp,
+                        const std::vector<waves::WaveComponent>& unit_sea,
+                        const IrregularOptions& options,
+                        std::shared_ptr<const RadiationStateSpace> memory = nullptr);
+  // The sea the options ask for (JONSWAP, components and seed), not checked against breaking.
+  static std::vector<waves::WaveComponent> sea_components(const Device& device, double Hs,
+                                                          double Tp, const IrregularOptions& o);
   // Time-domain integration over the record (the model is built, and the excitation
   // tabulated, on the first call).
   Simulation run(double C) const;

@@ -35,13 +35,26 @@ PowerMatrix power_matrix(const Device& device, const Fidelity& fidelity,
   if (fidelity.radiation_memory)
     memory = std::make_shared<const RadiationStateSpace>(fit_radiation(device.hydro));
   long evaluations = 0;
+  // each Tp's sea once, at Hs = 1 m (amplitudes scale with Hs)
+  std::vector<std::vector<waves::WaveComponent>> seas(nt);
+  std::vector<std::string> sea_error(nt);
+#pragma omp parallel for schedule(dynamic)
+  for (long j = 0; j < static_cast<long>(nt); ++j) {
+    try {
+      seas[static_cast<std::size_t>(j)] = IrregularPowerProblem::sea_components(
+          device, 1.0, o.Tp[static_cast<std::size_t>(j)], o.irregular);
+    } catch (const std::exception& e) {
+      sea_error[static_cast<std::size_t>(j)] = e.what();
+    }
+  }
 
 #pragma omp parallel for schedule(dynamic) reduction(+ : evaluations)
   for (long k = 0; k < static_cast<long>(n); ++k) {
     const auto c = static_cast<std::size_t>(k);
     const double Hs = o.Hs[c / nt], Tp = o.Tp[c % nt];
     try {
-      const IrregularPowerProblem p(device, fidelity, Hs, Tp, o.irregular, memory);
+      if (!sea_error[c % nt].empty()) throw std::runtime_error(sea_error[c % nt]);
+      const IrregularPowerProblem p(device, fidelity, Hs, Tp, seas[c % nt], o.irregular, memory);
       Control u{o.C, device.pto.stiffness};
       ControlResponse r;
       if (o.damping == MatrixDamping::LinearOptimum) u.C = linear_optimal_damping(p.linear());
@@ -53,11 +66,36 @@ PowerMatrix power_matrix(const Device& device, const Fidelity& fidelity,
         co.limits = o.device_limits
                         ? tighter(o.limits, device_limits(device.pto, p.linear().theta_eq))
                         : o.limits;
-        seed_from_frequency_domain(p, co);
-        const ControlOptimum opt =
-            optimise_control([&](const Control& x) { return p.evaluate(x); }, co);
+        ControlOptimum opt;
+        if (p.frequency_domain()) {
+          opt = optimise_control([&](const Control& x) { return p.evaluate(x); }, co);
+          r = opt.r;
+        } else {
+          // start from the frequency-domain optimum of the same sea (linear level, B_q
+          // dropped), search on the first search_record_periods of the record, and report the
+          // whole record at the control found
+          Device dl = device;
+          dl.hydro.quadratic_damping = 0.0;
+          IrregularOptions fo = o.irregular;
+          fo.time_domain = false;
+          const IrregularPowerProblem lin(dl, Fidelity::parse("linear"), Hs, Tp, seas[c % nt], fo);
+          const ControlOptimum seed =
+              optimise_control([&](const Control& x) { return lin.evaluate(x); }, co);
+          co.start = seed.u;
+          co.damping.centre = seed.u.C;
+          co.damping.decades = o.search_decades;
+          co.damping.scan_points = o.search_scan_points;
+          co.coarse_scan = false;
+          IrregularOptions so = o.irregular;
+          so.record_periods = std::min(so.record_periods, o.search_record_periods);
+          const IrregularPowerProblem search(device, fidelity, Hs, Tp, seas[c % nt], so, memory);
+          opt = optimise_control([&](const Control& x) { return search.evaluate(x); }, co);
+          r = p.evaluate(opt.u);
+          evaluations += seed.evaluations + 1;
+          opt.active = co.limits.active(r);
+          opt.feasible = !(co.limits.violation(r) > 1e-3);
+        }
         u = opt.u;
-        r = opt.r;
         evaluations += opt.evaluations;
         for (const auto& a : opt.active) m.active[c] += (m.active[c].empty() ? "" : "; ") + a;
         if (!opt.feasible) m.active[c] += " (INFEASIBLE)";

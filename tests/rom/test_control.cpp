@@ -171,6 +171,33 @@ TEST(Control, TimeDomainStiffnessIsSeededByTheFrequencyDomain) {
   EXPECT_TRUE(cf.coarse_scan);
 }
 
+// At a time-domain level the matrix searches C on a shorter record from the frequency-domain
+// optimum; the cell's P (the whole record at that C) is the full optimiser's to within the
+// flatness of the peak.
+TEST(Control, TimeDomainMatrixCellIsTheFullOptimum) {
+  const Device d = testing::synthetic_device();
+  const Fidelity nl = Fidelity::parse("nonlinear-hydrostatics");
+  PowerMatrixOptions o;
+  o.Hs = {0.2};
+  o.Tp = {2.5};
+  o.damping = MatrixDamping::Optimise;
+  o.irregular.record_periods = 60;
+  o.search_record_periods = 20;
+  const PowerMatrix m = power_matrix(d, nl, o);
+  ASSERT_TRUE(m.note[0].empty()) << m.note[0];
+  const IrregularPowerProblem p(d, nl, 0.2, 2.5, o.irregular);
+  OptimiseOptions oo;
+  oo.centre = linear_optimal_damping(p.linear());
+  oo.decades = 1.5;
+  oo.scan_points = 9;
+  const Optimum full = optimise_damping([&](double C) { return p.power(C); }, oo);
+  EXPECT_NEAR(m.P[0] / full.P_opt, 1.0, 0.005);
+  EXPECT_LE(m.P[0], full.P_opt * (1 + 1e-3));
+  EXPECT_NEAR(m.C[0] / full.C_opt, 1.0, 0.15);
+  EXPECT_NEAR(m.P[0], p.power(m.C[0]), 1e-9 * m.P[0]);  // the whole record at the C found
+  EXPECT_LT(m.evaluations, full.evaluations + 25);      // 3 + BOBYQA short, 1 long, FD seed
+}
+
 TEST(Control, DeviceLimitsComeFromTheEndStopsAndThePto) {
   PtoSpec pto;
   pto.end_stops = std::array<double, 2>{-0.3, 0.5};

@@ -470,6 +470,16 @@ void run_optimise(const RomOptions& o, const WaveOptions& w, const DampingOption
         .set("peak_C", opt.peak_C);
   }
   if (regular) j.set("linear_P_opt", lr.power);
+  Json lc = Json::object();  // the linear level's coefficients at the (peak) frequency
+  lc.set("omega", lin.omega)
+      .set("inertia", lin.inertia)
+      .set("added_inertia", lin.added_inertia)
+      .set("damping", lin.damping)
+      .set("stiffness", lin.stiffness)
+      .set("pto_stiffness", lin.pto_stiffness)
+      .set("lever", lin.lever)
+      .set("excitation_amplitude", lin.excitation_amplitude);
+  j.set("linear_coefficients", lc);
   j.write(o.out + "/optimum.json");
   std::ofstream csv(o.out + "/power_curve.csv");
   csv << "# wec optimise " << device.source << ": " << wave << " (" << fid.name() << ", control "
