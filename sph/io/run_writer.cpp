@@ -122,8 +122,13 @@ RunWriter RunWriter::create(const std::string& dir, const RunInfo& info,
   // A new run must not be resumable from an older run's checkpoint in the same directory.
   std::filesystem::remove(std::filesystem::path(dir) / "checkpoint.h5", ec);
 
+  // The new file is made under a temporary name and renamed to run.h5 once its first flush is
+  // done: a run killed while HDF5 writes the superblock and the empty series (or while it
+  // truncates an older run.h5) would otherwise leave a run.h5 that no reader can open.
+  const std::string part = s->h5_path + ".part";
+  std::filesystem::remove(part, ec);
   h5::Handle fapl = file_access();
-  s->file = h5::check(H5Fcreate(s->h5_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl),
+  s->file = h5::check(H5Fcreate(part.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl),
                       s->h5_path + ": cannot create");
   h5::Handle root = h5::open_group(s->file, "/", s->h5_path);
   h5::write_attribute(root, "scene", info.scene_text);
@@ -147,6 +152,8 @@ RunWriter RunWriter::create(const std::string& dir, const RunInfo& info,
   s->channel_buffers.resize(channels.size());
   s->snapshots_group = h5::create_group(s->file, "snapshots", true);
   s->flush_file();
+  std::filesystem::rename(part, s->h5_path, ec);  // atomic: the old run.h5 or the new one
+  if (ec) throw IoError(s->h5_path + ": cannot rename " + part + ": " + ec.message());
   s->write_xmf();
   return RunWriter(std::move(s));
 }

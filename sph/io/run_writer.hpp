@@ -5,7 +5,9 @@
 //
 // Crash safety: append() only buffers in memory; the HDF5 file is touched only inside flush() and
 // write_snapshot(), each of which ends with H5Fflush. A run killed between those calls therefore
-// leaves run.h5 exactly as it was after the last flush, readable without repair.
+// leaves run.h5 exactly as it was after the last flush, readable without repair. A new run.h5 is
+// written as run.h5.part and renamed once its first flush is done, so a run killed while starting
+// leaves either no run.h5 (or the previous run's, intact) or a readable one.
 #include <cstddef>
 #include <memory>
 #include <span>
