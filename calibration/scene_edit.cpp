@@ -1,6 +1,5 @@
 #include "calibration/scene_edit.hpp"
 
-#include <charconv>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -17,95 +16,9 @@ namespace {
 
 using input::InputError;
 
-std::vector<std::string> split_path(const std::string& key, const std::string& edit) {
-  std::vector<std::string> parts;
-  std::size_t start = 0;
-  while (true) {
-    const auto dot = key.find('.', start);
-    parts.push_back(key.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
-    if (parts.back().empty()) throw InputError(fmt::format("scene edit '{}': malformed key", edit));
-    if (dot == std::string::npos) return parts;
-    start = dot + 1;
-  }
-}
-
-// A table holding the value as "v".
-toml::table parse_value(const std::string& value) {
-  toml::table parsed;
-  try {
-    parsed = toml::parse("v = " + value);
-  } catch (const toml::parse_error&) {
-    parsed = toml::table{};
-    parsed.insert("v", value);  // a bare word is a string
-  }
-  return parsed;
-}
-
-// The element of an array of tables with name == part, or at index part.
-toml::table* element(toml::array& arr, const std::string& part, const std::string& walked,
-                     const std::string& edit) {
-  std::size_t index = 0;
-  const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), index);
-  if (ec == std::errc{} && end == part.data() + part.size()) {
-    if (index >= arr.size() || !arr.get(index)->is_table())
-      throw InputError(
-          fmt::format("scene edit '{}': {} has no table at index {}", edit, walked, index));
-    return arr.get(index)->as_table();
-  }
-  std::vector<std::string> names;
-  for (auto& n : arr)
-    if (auto* t = n.as_table())
-      if (auto nm = (*t)["name"].value<std::string>()) {
-        if (*nm == part) return t;
-        names.push_back(*nm);
-      }
-  std::string list;
-  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-  throw InputError(fmt::format("scene edit '{}': {} has no element named '{}' (names: {})", edit,
-                               walked, part, list.empty() ? "none" : list));
-}
-
 void apply_edit(toml::table& root, const std::string& edit) {
-  const auto eq = edit.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw InputError(fmt::format("scene edit '{}': expected KEY=VALUE or KEY+=VALUE", edit));
-  const bool append = edit[eq - 1] == '+';
-  const std::string key = edit.substr(0, append ? eq - 1 : eq);
-  const std::vector<std::string> parts = split_path(key, edit);
-  toml::table* table = &root;
-  std::string walked;
-  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
-    const std::string& part = parts[i];
-    toml::node* next = table->get(part);
-    walked += (walked.empty() ? "" : ".") + part;
-    if (!next) {  // a missing table is made (the scene reader rejects keys it does not know)
-      table = table->insert_or_assign(part, toml::table{}).first->second.as_table();
-      continue;
-    }
-    if (auto* t = next->as_table()) {
-      table = t;
-    } else if (auto* a = next->as_array()) {
-      ++i;
-      if (i + 1 >= parts.size())
-        throw InputError(
-            fmt::format("scene edit '{}': {} is an array: name an element", edit, walked));
-      table = element(*a, parts[i], walked, edit);
-      walked += "." + parts[i];
-    } else {
-      throw InputError(fmt::format("scene edit '{}': '{}' is not a table", edit, walked));
-    }
-  }
-  toml::table parsed = parse_value(edit.substr(eq + 1));
-  toml::node& value = *parsed.get("v");
-  if (append) {
-    toml::array* arr = (*table)[parts.back()].as_array();
-    if (!arr)
-      throw InputError(
-          fmt::format("scene edit '{}': '{}' is not an array to append to", edit, key));
-    arr->push_back(std::move(value));
-  } else {
-    table->insert_or_assign(parts.back(), std::move(value));
-  }
+  input::apply_edit(root, edit, input::MissingTables::create, fmt::format("scene edit '{}'", edit),
+                    "the scene");
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "sph/input/parameter_dictionary.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -49,73 +50,98 @@ std::shared_ptr<Dictionary> Dictionary::from_file(const std::string& file) {
   return from_string(ss.str(), file);
 }
 
-void Dictionary::set(const std::string& assignment) {
-  const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw InputError(fmt::format("--set '{}': expected KEY=VALUE", assignment));
-  const std::string key = assignment.substr(0, eq);
-  std::string value = assignment.substr(eq + 1);
-  const std::string origin = fmt::format("--set {}", key);
-  toml::table parsed;
+namespace {
+
+// An element of an array of tables: the one whose `name` is `part`, or, when none has that name
+// and `part` is a number, the one at that index (a name wins: an element named "0").
+toml::table* element(toml::array& arr, const std::string& part, const std::string& walked,
+                     const std::string& origin) {
+  std::vector<std::string> names;
+  for (auto& e : arr)
+    if (auto* t = e.as_table())
+      if (const auto* n = t->get("name"); n && n->is_string()) {
+        if (n->as_string()->get() == part) return t;
+        names.push_back(n->as_string()->get());
+      }
+  std::size_t index = 0;
+  const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), index);
+  const bool is_index = ec == std::errc{} && end == part.data() + part.size();
+  if (is_index && index < arr.size() && arr.get(index)->is_table())
+    return arr.get(index)->as_table();
+  std::string list;
+  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+  const bool digits = !part.empty() && part.find_first_not_of("0123456789") == std::string::npos;
+  throw InputError(fmt::format(
+      "{}: [[{}]] has no element named '{}' (names: {}){}", origin, walked, part,
+      list.empty() ? "none" : list,
+      digits ? fmt::format(", and no table at index {} (it has {} elements)", part, arr.size())
+             : ""));
+}
+
+// VALUE as TOML, held as "v"; a bare word is a string.
+toml::table parse_value(const std::string& value, const std::string& origin) {
   try {
-    parsed = toml::parse("v = " + value, origin);
+    return toml::parse("v = " + value, origin);
   } catch (const toml::parse_error&) {
-    // A bare word is taken as a string, so --set fluid.name=water works without quotes.
     toml::table t;
     t.insert("v", value);
-    parsed = std::move(t);
+    return t;
   }
-  // Walk to the parent table of the last key part.
-  toml::table* table = &root_;
-  std::string walked;
-  std::size_t start = 0;
-  while (true) {
+}
+
+}  // namespace
+
+void apply_edit(toml::table& root, const std::string& assignment, MissingTables missing,
+                const std::string& origin, const std::string& file) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError(fmt::format("{}: expected KEY=VALUE or KEY+=VALUE", origin));
+  const bool append = assignment[eq - 1] == '+';
+  const std::string key = assignment.substr(0, append ? eq - 1 : eq);
+  std::vector<std::string> parts;
+  for (std::size_t start = 0;;) {
     const auto dot = key.find('.', start);
-    const std::string part =
-        key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    if (part.empty()) throw InputError(fmt::format("{}: malformed key", origin));
-    if (dot == std::string::npos) {
-      table->insert_or_assign(part, std::move(*parsed.get("v")));
-      break;
-    }
-    walked += (walked.empty() ? "" : ".") + part;
-    toml::node* next = table->get(part);
+    parts.push_back(key.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+    if (parts.back().empty()) throw InputError(fmt::format("{}: malformed key", origin));
+    if (dot == std::string::npos) break;
     start = dot + 1;
-    if (next && next->is_array_of_tables()) {
-      // [[bodies]] name = "float" ...: the next key part picks the element by its `name`, or,
-      // when no element has that name and it is a number, by its index from 0 (unnamed
-      // elements such as [[fluid.blocks]]; the calibration plan's `set` reads keys the same way)
-      const auto dot2 = key.find('.', start);
-      if (dot2 == std::string::npos)
-        throw InputError(fmt::format("{}: '{}' is an array of tables: name an element and a key",
-                                     origin, walked));
-      const std::string element = key.substr(start, dot2 - start);
-      toml::table* found = nullptr;
-      for (auto& e : *next->as_array()) {
-        auto* t = e.as_table();
-        const auto* n = t ? t->get("name") : nullptr;
-        if (n && n->is_string() && n->as_string()->get() == element) found = t;
-      }
-      const bool is_index =
-          !element.empty() && element.find_first_not_of("0123456789") == std::string::npos;
-      if (!found && is_index && std::stoul(element) < next->as_array()->size())
-        found = (*next->as_array())[std::stoul(element)].as_table();
-      if (!found)
-        throw InputError(fmt::format(
-            "{}: no element of [[{}]] has name = \"{}\"{} in {}", origin, walked, element,
-            is_index
-                ? fmt::format(", and {} is past its {} elements", element, next->as_array()->size())
-                : "",
-            name_));
-      walked += "." + element;
-      table = found;
-      start = dot2 + 1;
-      continue;
-    }
-    if (!next || !next->is_table())
-      throw InputError(fmt::format("{}: there is no table '{}' in {}", origin, walked, name_));
-    table = next->as_table();
   }
+  // walk to the table that holds the last part
+  toml::table* table = &root;
+  std::string walked;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    walked += (walked.empty() ? "" : ".") + parts[i];
+    toml::node* next = table->get(parts[i]);
+    if (!next) {
+      if (missing == MissingTables::refuse)
+        throw InputError(fmt::format("{}: there is no table '{}' in {}", origin, walked, file));
+      table = table->insert_or_assign(parts[i], toml::table{}).first->second.as_table();
+    } else if (auto* t = next->as_table()) {
+      table = t;
+    } else if (auto* a = next->as_array()) {
+      if (i + 2 >= parts.size())
+        throw InputError(
+            fmt::format("{}: '{}' is an array: name an element and a key", origin, walked));
+      table = element(*a, parts[++i], walked, origin);
+      walked += "." + parts[i];
+    } else {
+      throw InputError(fmt::format("{}: '{}' is not a table", origin, walked));
+    }
+  }
+  toml::table parsed = parse_value(assignment.substr(eq + 1), origin);
+  toml::node& value = *parsed.get("v");
+  if (append) {
+    toml::array* arr = (*table)[parts.back()].as_array();
+    if (!arr) throw InputError(fmt::format("{}: '{}' is not an array to append to", origin, key));
+    arr->push_back(std::move(value));
+  } else {
+    table->insert_or_assign(parts.back(), std::move(value));
+  }
+}
+
+void Dictionary::set(const std::string& assignment) {
+  const std::string origin = "--set " + assignment.substr(0, assignment.find('='));
+  apply_edit(root_, assignment, MissingTables::refuse, origin, name_);
   overrides_.push_back(assignment);
 }
 

@@ -82,14 +82,28 @@ class Section {
   std::string path_;
 };
 
+// One edit of a TOML table, the key syntax of `wec run --set`, a calibration plan's `set`, a
+// spot-check's scene edits and the `# --set` comments of a stored scene (one implementation):
+//   domain.dp=0.1               a key of a table
+//   bodies.float.pto.C=2e4      `bodies` is an array of tables: the element whose name = "float",
+//   probes.3.position=[0.5]     or, when no element has that name and the part is a number, the
+//                               element at that index (unnamed [[probes]], [[fluid.blocks]]);
+//                               a name wins over an index (an element named "0")
+//   probes+={kind = "energy"}   KEY+=VALUE appends VALUE to the array KEY
+// VALUE is TOML; a bare word is a string. A missing table on the way is an error (refuse: `wec
+// run --set`, so that a typo fails) or made (create: scene edits, which the scene reader then
+// checks). Throws InputError starting with `origin`; `file` names the input in messages.
+enum class MissingTables { refuse, create };
+void apply_edit(toml::table& root, const std::string& assignment, MissingTables missing,
+                const std::string& origin, const std::string& file);
+
 class Dictionary : public std::enable_shared_from_this<Dictionary> {
  public:
   static std::shared_ptr<Dictionary> from_file(const std::string& file);
   static std::shared_ptr<Dictionary> from_string(const std::string& text, const std::string& name);
 
-  // `--set a.b.c=VALUE`: VALUE is parsed as a TOML value (a bare word becomes a string).
-  // The key must name an existing value or a new key inside an existing table. An element of an
-  // array of tables is named by its `name` key: `--set bodies.float.pto.C=2e4`.
+  // `--set a.b.c=VALUE` (apply_edit below): the key must name an existing value or a new key
+  // inside an existing table.
   void set(const std::string& assignment);
 
   Section root();

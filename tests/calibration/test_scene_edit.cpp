@@ -162,6 +162,27 @@ TEST(SceneEdit, SceneOfARunAppliesItsSetComments) {
   EXPECT_THROW(scene_of_run(std::string(kScene) + "\n# --set bodies.wedge.mass=1"), InputError);
 }
 
+// Scene edits and `wec run --set` are one engine (input::apply_edit): the same key reaches the
+// same element, a name winning over an index, and a stored run's `# --set` comments reach unnamed
+// [[probes]] as `wec run --set` did.
+TEST(SceneEdit, EditsAndSetPickTheSameElement) {
+  TempDir dir("scene_edit_same");
+  const std::string text =
+      "[[bodies]]\nname = \"a\"\n[[bodies]]\nname = \"0\"\n[[probes]]\n"
+      "kind = \"energy\"\n";
+  const std::string f = write(dir.file("s.toml"), text);
+  const toml::table edited = toml::parse(edited_scene_text(f, {"bodies.0.mass=7"}));
+  EXPECT_FALSE(edited["bodies"][0]["mass"]);
+  EXPECT_DOUBLE_EQ(edited["bodies"][1]["mass"].value_or(0.0), 7.0);
+  auto d = wec::input::Dictionary::from_string(text, "s.toml");
+  d->set("bodies.0.mass=7");
+  d->set("probes.0.prefix=\"tank_\"");
+  EXPECT_EQ(d->root().sections("bodies")[1].number("mass"), 7.0);
+  const toml::table run = scene_of_run(d->text());
+  EXPECT_DOUBLE_EQ(run["bodies"][1]["mass"].value_or(0.0), 7.0);
+  EXPECT_EQ(run["probes"][0]["prefix"].value_or(std::string()), "tank_");
+}
+
 // A reused run's scene is compared as a scene reader sees it: layout, comments and the integer
 // or float spelling of a number do not matter; values, keys and `--set` comments do.
 TEST(SceneEdit, SameSceneComparesNumbersByValue) {

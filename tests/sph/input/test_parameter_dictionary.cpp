@@ -66,7 +66,9 @@ TEST(ParameterDictionary, SetAddressesArrayOfTablesElementsByName) {
   ASSERT_EQ(bodies.size(), 2u);
   EXPECT_EQ(bodies[1].section("pto").number("C"), 2e4);
   EXPECT_EQ(bodies[0].number("mass"), 3.5);
-  EXPECT_NE(error_of([&] { d->set("bodies.wedge.mass=1"); }).find("no element of [[bodies]]"),
+  EXPECT_NE(error_of([&] {
+              d->set("bodies.wedge.mass=1");
+            }).find("[[bodies]] has no element named 'wedge'"),
             std::string::npos);
   EXPECT_THROW(d->set("bodies.float=1"), InputError);
 }
@@ -80,7 +82,9 @@ TEST(ParameterDictionary, SetAddressesUnnamedElementsByIndex) {
   ASSERT_EQ(blocks.size(), 2u);
   EXPECT_EQ(blocks[1].numbers("lower"), (std::vector<double>{2.0, 3.0}));
   EXPECT_EQ(blocks[0].numbers("lower"), (std::vector<double>{0.0, 0.0}));
-  EXPECT_NE(error_of([&] { d->set("fluid.blocks.2.lower=[0.0, 0.0]"); }).find("past its 2"),
+  EXPECT_NE(error_of([&] {
+              d->set("fluid.blocks.2.lower=[0.0, 0.0]");
+            }).find("no table at index 2 (it has 2 elements)"),
             std::string::npos);
   // a name wins over an index: an element named "0" is the one addressed
   auto named =
@@ -99,4 +103,28 @@ TEST(ParameterDictionary, ChoiceAndArrayOfTables) {
               r.section("e").choice("m", {"a", "c"}, "a");
             }).find("'b' is not one of 'a', 'c'"),
             std::string::npos);
+}
+
+// Unnamed [[probes]] (an energy or density probe has no name) by index, appends, and an index
+// too large for any integer is an InputError like any other (it was std::out_of_range).
+TEST(ParameterDictionary, SetReachesUnnamedProbesAndAppends) {
+  auto d = Dictionary::from_string(
+      "[[probes]]\nkind = \"energy\"\n[[probes]]\nkind = \"pressure\"\nname = \"p\"\n"
+      "position = [0.1, 0.2]\n",
+      "t.toml");
+  d->set("probes.0.prefix=\"tank_\"");
+  d->set("probes.1.position=[0.3, 0.4]");
+  d->set("probes+={kind = \"density\"}");
+  const auto probes = d->root().sections("probes");
+  ASSERT_EQ(probes.size(), 3u);
+  EXPECT_EQ(probes[0].string("prefix"), "tank_");
+  EXPECT_EQ(probes[1].numbers("position"), (std::vector<double>{0.3, 0.4}));
+  EXPECT_EQ(probes[2].string("kind"), "density");
+  EXPECT_NE(error_of([&] {
+              d->set("probes.99999999999999999999999.prefix=1");
+            }).find("no table at index 99999999999999999999999"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { d->set("probes.p=1"); }).find("'probes' is an array"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { d->set("probes.kind+=1"); }).find("is an array"), std::string::npos);
 }
