@@ -6,6 +6,8 @@
 #include <toml++/toml.h>
 
 #include "calibration/calibration_error.hpp"
+#include "calibration/scene_edit.hpp"
+#include "sph/input/parameter_dictionary.hpp"
 #include "sph/io/hdf5_handle.hpp"
 
 namespace wec::calibration {
@@ -37,13 +39,12 @@ bool RunRecord::finished() const {
 
 namespace {
 
-// The stored scene is the file's text, with --set edits only listed in comments.
+// The end time of the scene a run ran: the stored text with its `# --set` edits applied (a
+// `wec run --set time.end=...` changes it), NaN when the text does not parse or has no end.
 double scene_end(const std::string& scene) {
-  if (scene.find("# --set ") != std::string::npos) return std::nan("");
   try {
-    return toml::parse(std::string_view(scene))["time"]["end"].value<double>().value_or(
-        std::nan(""));
-  } catch (const toml::parse_error&) {
+    return scene_of_run(scene)["time"]["end"].value<double>().value_or(std::nan(""));
+  } catch (const input::InputError&) {
     return std::nan("");
   }
 }
