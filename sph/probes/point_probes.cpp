@@ -81,7 +81,7 @@ void PressureProbe::measure(const Simulation& sim, std::vector<double>& values) 
   const auto& s = sim.settings();
   const auto& p = sim.particles();
   const int dim = s.dim;
-  double num = 0.0, den = 0.0;
+  double num = 0.0, den = 0.0, num_fluid = 0.0, den_fluid = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     double r2 = 0.0;
     for (int d = 0; d < dim; ++d) {
@@ -90,10 +90,16 @@ void PressureProbe::measure(const Simulation& sim, std::vector<double>& values) 
     }
     if (r2 >= 4.0 * s.h * s.h) continue;
     const double w = kernel_value(dim, s.h, std::sqrt(r2)) / p.density[i];
-    num += s.eos.pressure(p.density[i]) * w;
+    const double pw = s.eos.pressure(p.density[i]) * w;
+    num += pw;
     den += w;
+    if (p.is_fluid(i)) {
+      num_fluid += pw;
+      den_fluid += w;
+    }
   }
   values.push_back(den > 0.0 ? num / den : 0.0);
+  values.push_back(den_fluid > 0.0 ? num_fluid / den_fluid : 0.0);
 }
 
 }  // namespace wec::sph

@@ -21,12 +21,19 @@ class SurfaceElevationProbe final : public Probe {
   double z_bottom_, z_top_;
 };
 
-// Pressure at a point: Shepard-normalised kernel interpolation over fluid and boundary
-// particles, p = sum p_j V_j W_ij / sum V_j W_ij, V_j = m / rho_j.
+// Pressure at a point, two Shepard-normalised kernel interpolations p = sum p_j V_j W_ij /
+// sum V_j W_ij (V_j = m / rho_j), one row each:
+//   NAME        over fluid and boundary particles (near a DBC wall the boundary particles' own
+//               pressure, high at an impact, weighs as much as the fluid's);
+//   NAME.fluid  over fluid particles only, the average experiments are usually compared with (at
+//               a wall point only the fluid side of the kernel contributes). 0 when no fluid
+//               particle is within 2h.
 class PressureProbe final : public Probe {
  public:
   PressureProbe(std::string name, std::array<double, 3> position);
-  std::vector<ProbeChannel> channels() const override { return {{name_, "Pa"}}; }
+  std::vector<ProbeChannel> channels() const override {
+    return {{name_, "Pa"}, {name_ + ".fluid", "Pa"}};
+  }
   void measure(const Simulation& sim, std::vector<double>& values) const override;
 
  private:

@@ -36,21 +36,27 @@ TEST(StillWater2D, HydrostaticPressureAndRest) {
   auto series = scenetest::run(scene, 1.0, 0.01, [&](const Simulation&) {
     worst_outside = std::max(worst_outside, scenetest::fluid_outside_tank(scene, 0.0, false));
   });
-  const auto p = series.column("p_bottom");
-  // mean over the last 0.2 s
-  double mean = 0.0;
-  int count = 0;
-  for (std::size_t k = 0; k < p.size(); ++k)
-    if (series.time[k] >= 0.8) mean += p[k], ++count;
-  mean /= count;
+  // means over the last 0.2 s
+  auto late_mean = [&](const std::string& channel) {
+    const auto p = series.column(channel);
+    double mean = 0.0;
+    int count = 0;
+    for (std::size_t k = 0; k < p.size(); ++k)
+      if (series.time[k] >= 0.8) mean += p[k], ++count;
+    return mean / count;
+  };
+  const double mean = late_mean("p_bottom");
+  // the fluid-only average at the wall sees only the fluid side of the kernel: it reads low
+  const double fluid_only = late_mean("p_bottom.fluid");
   const double expected = rho0 * g * H;
   const double volume_change = fluid_volume(*scene.simulation) / v0 - 1.0;
   const double vmax = max_fluid_speed(*scene.simulation);
   std::printf(
-      "still water: p_bottom %.1f Pa vs rho g H %.1f Pa (%+.2f%%), volume %+.3f%%, "
-      "max |v| %.3g m/s = %.2f%% of sqrt(gH)\n",
-      mean, expected, 100 * (mean / expected - 1), 100 * volume_change, vmax,
-      100 * vmax / std::sqrt(g * H));
+      "still water: p_bottom %.1f Pa vs rho g H %.1f Pa (%+.2f%%; fluid-only %+.2f%%), volume "
+      "%+.3f%%, max |v| %.3g m/s = %.2f%% of sqrt(gH)\n",
+      mean, expected, 100 * (mean / expected - 1), 100 * (fluid_only / expected - 1),
+      100 * volume_change, vmax, 100 * vmax / std::sqrt(g * H));
+  EXPECT_LT(fluid_only, mean);
   EXPECT_NEAR(mean / expected, 1.0, 0.02);
   EXPECT_EQ(worst_outside, 0u);
   EXPECT_LT(std::abs(volume_change), 0.005);
