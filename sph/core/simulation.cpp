@@ -10,6 +10,7 @@
 #include "sph/core/mdbc.hpp"
 #include "sph/core/neighbour_list.hpp"
 #include "sph/core/parallel.hpp"
+#include "sph/core/world_coordinates.hpp"
 
 namespace wec::sph {
 
@@ -28,19 +29,6 @@ void permute(std::vector<T>& field, const std::vector<std::size_t>& order, int s
   for (std::ptrdiff_t k = 0; k < n; ++k)
     for (int d = 0; d < stride; ++d) scratch[k * stride + d] = field[order[k] * stride + d];
   field.swap(scratch);
-}
-
-// The load on a body symmetric about the plane y = y0 from the load on its half y > y0 (moment
-// about `about`): the mirror half adds the same x and z force and cancels the y force; about a
-// point on the plane its moment adds the same y component and cancels x and z.
-BodyLoad whole_body_load(const BodyLoad& half, const Eigen::Vector3d& about, double y0) {
-  const Eigen::Vector3d on_plane(about.x(), y0, about.z());
-  const Eigen::Vector3d m_plane = half.moment + (about - on_plane).cross(half.force);
-  BodyLoad whole;
-  whole.force = Eigen::Vector3d(2.0 * half.force.x(), 0.0, 2.0 * half.force.z());
-  const Eigen::Vector3d m_whole_plane(0.0, 2.0 * m_plane.y(), 0.0);
-  whole.moment = m_whole_plane + (on_plane - about).cross(whole.force);
-  return whole;
 }
 
 // Adds the wall time since the previous lap to a phase's total.
@@ -71,24 +59,6 @@ std::array<double, Dim> head(const std::array<double, 3>& a) {
   return out;
 }
 
-// World 3-vector of a particle's coordinates (2D stores x, z).
-template <int Dim>
-Eigen::Vector3d to_world(const double* x) {
-  if constexpr (Dim == 2)
-    return {x[0], 0.0, x[1]};
-  else
-    return {x[0], x[1], x[2]};
-}
-template <int Dim>
-void from_world(const Eigen::Vector3d& w, double* x) {
-  if constexpr (Dim == 2) {
-    x[0] = w.x();
-    x[1] = w.z();
-  } else {
-    for (int d = 0; d < 3; ++d) x[d] = w[d];
-  }
-}
-
 }  // namespace
 
 Simulation::Simulation(SolverSettings settings, Particles particles, std::vector<Body> bodies,
@@ -96,7 +66,7 @@ Simulation::Simulation(SolverSettings settings, Particles particles, std::vector
                        std::vector<double> ghost_offset)
     : settings_(std::move(settings)),
       p_(std::move(particles)),
-      bodies_(std::move(bodies)),
+      coupling_(std::move(bodies), p_, settings_.mass(), settings_.symmetry_y),
       effects_(std::move(effects)),
       ghost_offset_(std::move(ghost_offset)) {
   const int dim = settings_.dim;
@@ -140,28 +110,6 @@ Simulation::Simulation(SolverSettings settings, Particles particles, std::vector
       halo_ = MirrorHalo(*settings_.symmetry_y, lower, upper, cell);
     }
   }
-
-  // bodies: reference configuration of the particles of bodies that move
-  loads_.assign(bodies_.size(), BodyLoad{});
-  bool any_moves = false;
-  for (auto& b : bodies_) {
-    if (!b.motion) b.motion = std::make_unique<FixedMotion>();
-    any_moves = any_moves || b.motion->moves();
-    any_body_needs_load_ = any_body_needs_load_ || b.motion->needs_load() || b.motion->moves();
-  }
-  if (any_moves) reference_position_ = p_.position;  // ids equal indices before the first sort
-  for (std::size_t bi = 0; bi < bodies_.size(); ++bi) {
-    auto& b = bodies_[bi];
-    BodyInfo info{b.name, dim, b.count, settings_.mass(), Eigen::Vector3d::Zero()};
-    for (std::size_t k = 0; k < b.count; ++k) {
-      const std::size_t i = static_cast<std::size_t>(b.first_id) + k;
-      info.centroid +=
-          dim == 2 ? to_world<2>(&p_.position[i * dim]) : to_world<3>(&p_.position[i * dim]);
-    }
-    if (b.count > 0) info.centroid /= static_cast<double>(b.count);
-    b.motion->start(info);
-  }
-  for (const auto& b : bodies_) body_rotation_.push_back(b.motion->pose().rotation);
 }
 
 Simulation::~Simulation() = default;
@@ -210,12 +158,7 @@ void Simulation::sort_by_cell(bool with_saved_state) {
   for (std::ptrdiff_t k = 0; k < sn; ++k)
     fluid_prefix_[k + 1] = p_.kind[k] == static_cast<int>(ParticleKind::fluid);
   inclusive_scan_offsets(fluid_prefix_);
-  // the particles whose acceleration makes a body's load, in sorted order (the load's sum order)
-  load_particles_.clear();
-  if (any_body_needs_load_)
-    for (std::size_t k = 0; k < n; ++k)
-      if (p_.body[k] >= 0 && p_.kind[k] == static_cast<int>(ParticleKind::body))
-        load_particles_.push_back(static_cast<std::uint32_t>(k));
+  coupling_.index(p_);
   build_neighbour_list<Dim>(cells, p_.position.data(), p_.kind.data(), fluid_prefix_.data(), n,
                             2.0 * settings_.h + skin(), neighbours_);
   if constexpr (Dim == 3)
@@ -240,7 +183,7 @@ void Simulation::place_ghosts() {
     if (p_.kind[i] == static_cast<int>(ParticleKind::fluid)) continue;
     const Eigen::Vector3d off0(&ghost_offset_[3 * p_.id[i]]);
     const int b = p_.body[i];
-    const Eigen::Vector3d off = b >= 0 ? Eigen::Vector3d(body_rotation_[b] * off0) : off0;
+    const Eigen::Vector3d off = b >= 0 ? Eigen::Vector3d(coupling_.rotation(b) * off0) : off0;
     double o[Dim];
     from_world<Dim>(off, o);
     for (int d = 0; d < Dim; ++d) ghost_[i * Dim + d] = p_.position[i * Dim + d] + o[d];
@@ -367,50 +310,6 @@ double Simulation::time_step() const {
 }
 
 template <int Dim>
-void Simulation::move_bodies(Stage stage, double dt) {
-  if (bodies_.empty() || !any_body_needs_load_) return;
-  const double m = settings_.mass();
-  // fluid load on each body (serial: an ordered sum, independent of the thread count)
-  for (auto& l : loads_) l = BodyLoad{};
-  std::vector<Eigen::Vector3d> about(bodies_.size());
-  for (std::size_t b = 0; b < bodies_.size(); ++b)
-    about[b] = bodies_[b].motion->reference_point() + bodies_[b].motion->pose().translation;
-  for (const std::uint32_t i : load_particles_) {
-    const int b = p_.body[i];
-    const Eigen::Vector3d f = m * to_world<Dim>(&acceleration_[i * Dim]);
-    loads_[b].force += f;
-    loads_[b].moment += (to_world<Dim>(&p_.position[i * Dim]) - about[b]).cross(f);
-  }
-  if (settings_.symmetry_y)
-    for (std::size_t b = 0; b < bodies_.size(); ++b)
-      loads_[b] = whole_body_load(loads_[b], about[b], *settings_.symmetry_y);
-  // advance each body and place its particles rigidly
-  std::vector<RigidPose> poses(bodies_.size());
-  std::vector<bool> moving(bodies_.size(), false);
-  for (std::size_t b = 0; b < bodies_.size(); ++b) {
-    auto& motion = *bodies_[b].motion;
-    if (!motion.moves() && !motion.needs_load()) continue;
-    poses[b] = motion.advance(stage, time_, dt, loads_[b]);
-    moving[b] = motion.moves();
-    if (moving[b]) body_rotation_[b] = poses[b].rotation;
-  }
-  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p_.size());
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    const int b = p_.body[i];
-    if (b < 0 || !moving[b]) continue;
-    const RigidPose& pose = poses[b];
-    const Eigen::Vector3d ref = bodies_[b].motion->reference_point();
-    const Eigen::Vector3d x0 = to_world<Dim>(&reference_position_[p_.id[i] * Dim]);
-    const Eigen::Vector3d centre = ref + pose.translation;
-    const Eigen::Vector3d x = centre + pose.rotation * (x0 - ref);
-    const Eigen::Vector3d v = pose.velocity + pose.angular_velocity.cross(x - centre);
-    from_world<Dim>(x, &p_.position[i * Dim]);
-    from_world<Dim>(v, &p_.velocity[i * Dim]);
-  }
-}
-
-template <int Dim>
 void Simulation::step_impl() {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p_.size());
   const auto g = settings_.gravity;
@@ -446,7 +345,7 @@ void Simulation::step_impl() {
     }
   }
   clock.lap(times_.integrate);
-  move_bodies<Dim>(Stage::predictor, dt);
+  coupling_.advance<Dim>(Stage::predictor, time_, dt, acceleration_.data(), p_);
   clock.lap(times_.bodies);
   for (auto& e : effects_) e->after_update(Stage::predictor, time_, dt, p_);
   clock.lap(times_.effects);
@@ -480,7 +379,7 @@ void Simulation::step_impl() {
     }
   }
   clock.lap(times_.integrate);
-  move_bodies<Dim>(Stage::corrector, dt);
+  coupling_.advance<Dim>(Stage::corrector, time_, dt, acceleration_.data(), p_);
   clock.lap(times_.bodies);
   for (auto& e : effects_) e->after_update(Stage::corrector, time_, dt, p_);
   clock.lap(times_.effects);
@@ -509,8 +408,8 @@ SimulationState Simulation::save() const {
   s.integers["body"].assign(p_.body.begin(), p_.body.end());
   s.integers["id"].assign(p_.id.begin(), p_.id.end());
   // stateless bodies and effects store nothing (an absent entry restores as empty)
-  for (const auto& b : bodies_)
-    if (auto st = b.motion->state(); !st.empty()) s.reals["body." + b.name] = std::move(st);
+  for (auto& [name, st] : coupling_.states())
+    if (!st.empty()) s.reals["body." + name] = std::move(st);
   for (std::size_t e = 0; e < effects_.size(); ++e)
     if (auto st = effects_[e]->state(); !st.empty())
       s.reals[fmt::format("effect.{}.{}", e, effects_[e]->name())] = std::move(st);
@@ -582,9 +481,7 @@ void Simulation::restore(const SimulationState& s) {
     auto it = s.reals.find(k);
     return it == s.reals.end() ? std::vector<double>{} : it->second;
   };
-  for (auto& b : bodies_) b.motion->restore(optional_reals("body." + b.name));
-  for (std::size_t b = 0; b < bodies_.size(); ++b)
-    body_rotation_[b] = bodies_[b].motion->pose().rotation;
+  coupling_.restore([&](const std::string& body) { return optional_reals("body." + body); });
   for (std::size_t e = 0; e < effects_.size(); ++e)
     effects_[e]->restore(optional_reals(fmt::format("effect.{}.{}", e, effects_[e]->name())));
 }

@@ -1,6 +1,6 @@
 #pragma once
-// A weakly-compressible SPH simulation (formulation: DESIGN.md "SPH: the formulation"): owns its
-// particles, bodies and effects, and advances them with the symplectic predictor-corrector
+// A weakly-compressible SPH simulation (formulation: docs/DESIGN.md "SPH: the formulation"): owns
+// its particles, bodies and effects, and advances them with the symplectic predictor-corrector
 // scheme and a variable time step. No global state: several simulations may live in one process.
 #include <array>
 #include <cstdint>
@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sph/bodies/body_motion.hpp"
+#include "sph/core/body_coupling.hpp"
 #include "sph/core/cell_list.hpp"
 #include "sph/core/mirror_halo.hpp"
 #include "sph/core/neighbour_list.hpp"
@@ -28,7 +29,7 @@ class SimulationError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// How boundary particles get their density (DESIGN.md "Boundaries"): dbc, the continuity
+// How boundary particles get their density (docs/DESIGN.md "Boundaries"): dbc, the continuity
 // equation as the fluid (Crespo et al. 2007); mdbc, extrapolated from the fluid around a ghost
 // node mirrored through the wall (sph/core/mdbc.hpp).
 enum class BoundaryCondition { dbc, mdbc };
@@ -48,14 +49,6 @@ struct SolverSettings {
   // y > *symmetry_y, and body loads are those of the whole symmetric body
   std::optional<double> symmetry_y;
   double mass() const;  // rho0 dp^dim, the same for every particle
-};
-
-// A body: its particles (a contiguous id range, created together) and its motion.
-struct Body {
-  std::string name;
-  std::int64_t first_id = 0;
-  std::size_t count = 0;
-  std::unique_ptr<BodyMotion> motion;
 };
 
 // Wall time a simulation has spent in each part of its steps (s), for the run summary and the
@@ -101,12 +94,12 @@ class Simulation {
   const Particles& particles() const { return p_; }  // current, cell-sorted order
   std::size_t fluid_count() const { return fluid_count_; }
   std::vector<double> pressures() const;  // EOS of the current densities
-  const std::vector<Body>& bodies() const { return bodies_; }
+  const std::vector<Body>& bodies() const { return coupling_.bodies(); }
   // With a symmetry plane: the mirror images of the particles near it (empty otherwise).
   const MirrorHalo& mirror_halo() const { return halo_; }
   // Fluid load on a body at the last corrector (zero if the body neither moves nor needs it);
   // with a symmetry plane, the load on the whole symmetric body.
-  const BodyLoad& body_load(std::size_t b) const { return loads_[b]; }
+  const BodyLoad& body_load(std::size_t b) const { return coupling_.load(b); }
 
   SimulationState save() const;
   void restore(const SimulationState& state);  // on a simulation built from the same scene
@@ -123,20 +116,16 @@ class Simulation {
   template <int Dim>
   double time_step() const;
   template <int Dim>
-  void move_bodies(Stage stage, double dt);
-  template <int Dim>
   void place_ghosts();
   bool mdbc() const { return settings_.boundary == BoundaryCondition::mdbc; }
 
   SolverSettings settings_;
   Particles p_;
-  std::vector<Body> bodies_;
+  BodyCoupling coupling_;
   std::vector<std::unique_ptr<ParticleEffect>> effects_;
-  std::vector<BodyLoad> loads_;
   std::size_t fluid_count_ = 0;
   double time_ = 0.0, last_dt_ = 0.0;
   long long step_ = 0;
-  bool any_body_needs_load_ = false;
   StepTimes times_;
 
   // Skin of the neighbour list: two particles can approach by 2 max|x - x_n| within a step.
@@ -151,10 +140,9 @@ class Simulation {
   // particle has moved half a skin from there (then re-sort and rebuild); empty = no list yet
   std::vector<double> list_position_;
   long long list_builds_ = 0;
-  // mDBC: ghost offsets by id (3 per particle, t = 0), each body's current rotation, the ghost
-  // nodes (sorted, dim per particle), the fluid around them and where they were at its build
+  // mDBC: ghost offsets by id (3 per particle, t = 0), the ghost nodes (sorted, dim per particle),
+  // the fluid around them and where they were at its build
   std::vector<double> ghost_offset_;
-  std::vector<Eigen::Matrix3d> body_rotation_;
   std::vector<double> ghost_, ghost_list_position_;
   NeighbourList ghost_list_;
   PairLoopFunction<2> loop2_ = nullptr;
@@ -163,9 +151,7 @@ class Simulation {
   // work arrays (cell-sorted like p_)
   std::vector<double> pressure_, sound_, inv_density_, density_rate_, acceleration_, viscous_rate_;
   std::vector<double> position_n_, velocity_n_, density_n_;  // state at t_n during a step
-  std::vector<double> reference_position_;  // by id, dim per particle: body particles at t = 0
   std::vector<std::uint32_t> fluid_prefix_;
-  std::vector<std::uint32_t> load_particles_;  // sorted slots of the particles bodies sum loads of
   std::vector<std::size_t> order_;
   std::vector<double> scratch_real_;
   std::vector<std::int64_t> scratch_int64_;
