@@ -82,20 +82,25 @@ void PressureProbe::measure(const Simulation& sim, std::vector<double>& values) 
   const auto& p = sim.particles();
   const int dim = s.dim;
   double num = 0.0, den = 0.0, num_fluid = 0.0, den_fluid = 0.0;
+  // each particle, and with a symmetry plane its mirror image as well (3D only)
+  const int images = s.symmetry_y ? 2 : 1;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    double r2 = 0.0;
-    for (int d = 0; d < dim; ++d) {
-      const double dx = p.position[i * dim + d] - x_[d];
-      r2 += dx * dx;
-    }
-    if (r2 >= 4.0 * s.h * s.h) continue;
-    const double w = kernel_value(dim, s.h, std::sqrt(r2)) / p.density[i];
-    const double pw = s.eos.pressure(p.density[i]) * w;
-    num += pw;
-    den += w;
-    if (p.is_fluid(i)) {
-      num_fluid += pw;
-      den_fluid += w;
+    for (int image = 0; image < images; ++image) {
+      double r2 = 0.0;
+      for (int d = 0; d < dim; ++d) {
+        double x = p.position[i * dim + d];
+        if (image == 1 && d == 1) x = 2.0 * *s.symmetry_y - x;
+        r2 += (x - x_[d]) * (x - x_[d]);
+      }
+      if (r2 >= 4.0 * s.h * s.h) continue;
+      const double w = kernel_value(dim, s.h, std::sqrt(r2)) / p.density[i];
+      const double pw = s.eos.pressure(p.density[i]) * w;
+      num += pw;
+      den += w;
+      if (p.is_fluid(i)) {
+        num_fluid += pw;
+        den_fluid += w;
+      }
     }
   }
   values.push_back(den > 0.0 ? num / den : 0.0);

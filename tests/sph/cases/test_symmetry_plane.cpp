@@ -53,7 +53,13 @@ double relative_gap(const std::vector<double>& a, const std::vector<double>& b) 
 TEST(SymmetryPlane, HalfDamBreakFollowsTheWhole) {
   scenetest::SingleThread one_thread;
   const double a = 0.05715, dp = a / 8.0, t_end = 0.06;
-  const std::string whole = scenetest::read_text(scenetest::case_file("dam_break_3d.toml"));
+  // with a gauge and a pressure probe on the plane (they must see the mirror images too)
+  const std::string whole = replace_all(
+      scenetest::read_text(scenetest::case_file("dam_break_3d.toml")),
+      "[[probes]]\nkind = \"front\"",
+      "[[probes]]\nkind = \"surface_elevation\"\nname = \"eta\"\nposition = [0.04, 0.028575]\n\n"
+      "[[probes]]\nkind = \"pressure\"\nname = \"p_column\"\nposition = [0.03, 0.028575, 0.02]\n\n"
+      "[[probes]]\nkind = \"front\"");
   // the tank is y in [0, a]: the plane at a/2
   const std::string half =
       replace_all(replace_all(whole, "lower = [0.0, 0.0, 0.0]", "lower = [0.0, 0.028575, 0.0]"),
@@ -73,6 +79,12 @@ TEST(SymmetryPlane, HalfDamBreakFollowsTheWhole) {
   const double kinetic = relative_gap(rw.column("kinetic_energy"), rh.column("kinetic_energy"));
   const double potential =
       relative_gap(rw.column("potential_energy"), rh.column("potential_energy"));
+  const double eta = relative_gap(rw.column("eta"), rh.column("eta"));
+  const double pressure = relative_gap(rw.column("p_column.fluid"), rh.column("p_column.fluid"));
+  std::printf("half vs whole gauge on the plane: elevation %.2e, pressure %.2e of range\n", eta,
+              pressure);
+  EXPECT_LT(eta, 1e-8);
+  EXPECT_LT(pressure, 1e-8);
   std::printf("half vs whole dam break: front %.2e, kinetic %.2e, potential %.2e of range\n", front,
               kinetic, potential);
   // the half run is the whole run to round-off (the issue asks 1% of each range)
