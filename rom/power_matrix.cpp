@@ -67,7 +67,8 @@ PowerMatrix power_matrix(const Device& device, const Fidelity& fidelity,
                         ? tighter(o.limits, device_limits(device.pto, p.linear().theta_eq))
                         : o.limits;
         ControlOptimum opt;
-        if (p.frequency_domain()) {
+        if (p.frequency_domain() || !(o.search_record_periods > 0)) {
+          seed_from_frequency_domain(p, co);  // stiffness at a time-domain level: no grid
           opt = optimise_control([&](const Control& x) { return p.evaluate(x); }, co);
           r = opt.r;
         } else {

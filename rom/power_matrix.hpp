@@ -28,13 +28,16 @@ struct PowerMatrixOptions {
   ControlKind control = ControlKind::Damping;  // for Optimise
   Limits limits{};            // for Optimise, with the device file's (end stops, max force/stroke)
   bool device_limits = true;  // take the device file's limits too
-  // Optimise at a time-domain level: start from the frequency-domain optimum of the same sea
-  // (linear level), search C within ×/÷ 10^search_decades of it (search_scan_points, then
-  // BOBYQA; with stiffness a local box) on the first search_record_periods of the record, then
-  // integrate the whole record once at the control found (the P, motion and limits reported).
-  double search_record_periods = 50;
-  double search_decades = 0.5;
-  int search_scan_points = 3;
+  // Optimise at a time-domain level, when search_record_periods > 0: start from the
+  // frequency-domain optimum of the same sea (linear level), search C within ×/÷
+  // 10^search_decades of it (search_scan_points, then BOBYQA; with stiffness a local box) on the
+  // first search_record_periods of the record, then integrate the whole record once at the
+  // control found. Off by default: on the 1:10 linear-theory device at nonlinear-hydrostatics it
+  // is 2.4x faster but misses the full-record optimum by up to 39% in P for Hs >= 0.24 m (the
+  // short record is not representative there; docs/PERFORMANCE.md). 0: the full record.
+  double search_record_periods = 0;
+  double search_decades = 1.5;
+  int search_scan_points = 7;
 };
 
 struct PowerMatrix {
