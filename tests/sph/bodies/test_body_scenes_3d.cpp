@@ -21,9 +21,10 @@ std::size_t count_of(const Simulation& sim, const std::string& body) {
 
 TEST(BodyScenes3D, EveryWavestarCaseBuildsAndSteps) {
   st::SingleThread one;
-  for (const char* name : {"wavestar_fixed_3d", "wavestar_free_3d", "wavestar_free_extreme_3d",
-                           "wavestar_pto_3d", "wavestar_decay_3d", "wavestar_forced_3d",
-                           "wavestar_fixed_relax_3d", "wavestar_pto_relax_3d"}) {
+  for (const char* name :
+       {"wavestar_fixed_3d", "wavestar_free_3d", "wavestar_free_extreme_3d", "wavestar_pto_3d",
+        "wavestar_decay_3d", "wavestar_forced_3d", "wavestar_fixed_relax_3d",
+        "wavestar_pto_relax_3d", "wavestar_decay_half_3d"}) {
     SCOPED_TRACE(name);
     auto d = wec::input::Dictionary::from_file(st::case_file(std::string(name) + ".toml"));
     d->set("domain.dp=0.25");

@@ -126,6 +126,35 @@ TEST(SymmetryPlane, HalfFloatDecayFollowsTheWhole) {
     for (double v : rh.column(c)) EXPECT_EQ(v, 0.0) << c;
 }
 
+// The calibration's empty wave tank (relaxation-zone wave maker, damping zone): the half tank
+// makes the whole tank's wave, at gauges on the plane and off it.
+TEST(SymmetryPlane, HalfWaveTankFollowsTheWhole) {
+  scenetest::SingleThread one_thread;
+  const std::string whole = replace_all(
+      scenetest::read_text(scenetest::case_file("wave_tank_relax_3d.toml")),
+      "[[probes]]\nkind = \"density\"",
+      "[[probes]]\nkind = \"surface_elevation\"\nname = \"eta_x1\"\nposition = [1.0, 0.5]\n\n"
+      "[[probes]]\nkind = \"density\"");
+  const std::string half = half_of(whole, "-2.0", "0.0");
+  const std::vector<std::string> sets{"domain.dp=0.25"};
+  Scene w = scene_from(whole, sets), h = scene_from(half, sets);
+  const auto rw = scenetest::run(w, 1.0, 0.02);
+  const auto rh = scenetest::run(h, 1.0, 0.02);
+  ASSERT_EQ(rw.rows.size(), rh.rows.size());
+  const auto made = rw.column("eta_x1");
+  const double range =
+      *std::max_element(made.begin(), made.end()) - *std::min_element(made.begin(), made.end());
+  EXPECT_GT(range, 0.005);  // the zone made a wave (ramping up: 8.6 mm at dp 0.25)
+  for (const char* c : {"eta_x1", "eta_x4", "eta_x5", "eta_p5"}) {
+    const auto a = rw.column(c), b = rh.column(c);
+    double gap = 0.0;
+    for (std::size_t k = 0; k < a.size(); ++k) gap = std::max(gap, std::abs(a[k] - b[k]));
+    std::printf("half vs whole wave tank: %s within %.2e of the made wave's range\n", c,
+                gap / range);
+    EXPECT_LT(gap / range, 1e-8) << c;
+  }
+}
+
 TEST(SymmetryPlane, RefusesScenesThatAreNotSymmetric) {
   const std::string whole = scenetest::read_text(scenetest::case_file("wavestar_decay_3d.toml"));
   const std::string half = half_of(whole, "-2.0", "0.0");
