@@ -69,3 +69,29 @@ TEST(ShippedPlans, ThreeDimensionalPlanReadsAndItsScenesLoad) {
     }
   }
 }
+
+// The half-tank plan (cases/wavestar_1to10_half.plan.toml) is the whole plan with a symmetry
+// plane: the same runs, each scene the half of its whole-tank twin (half the fluid, the plane at
+// the tank's lower y = 0), the same fits.
+TEST(ShippedPlans, HalfPlanIsTheWholePlanInTheHalfTank) {
+  TempDir dir("shipped_plan_half");
+  const CalibrationPlan whole = read_in("wavestar_1to10.plan.toml", dir);
+  const CalibrationPlan half = read_in("wavestar_1to10_half.plan.toml", dir);
+  ASSERT_EQ(half.runs.size(), whole.runs.size());
+  EXPECT_EQ(half.added_stiffness, whole.added_stiffness);
+  EXPECT_EQ(half.quadratic_damping, whole.quadratic_damping);
+  EXPECT_EQ(half.elevation_channel, whole.elevation_channel);
+  for (std::size_t k = 0; k < half.runs.size(); ++k) {
+    const auto& h = half.runs[k];
+    const auto& w = whole.runs[k];
+    ASSERT_EQ(h.name, w.name);
+    EXPECT_EQ(h.kind, w.kind);
+    const auto sh = wec::sph::load_scene(run_scene_file(half, h));
+    const auto sw = wec::sph::load_scene(run_scene_file(whole, w));
+    ASSERT_TRUE(sh.simulation->settings().symmetry_y.has_value()) << h.name;
+    EXPECT_EQ(*sh.simulation->settings().symmetry_y, 0.0) << h.name;
+    EXPECT_EQ(2 * sh.simulation->fluid_count(), sw.simulation->fluid_count()) << h.name;
+    EXPECT_EQ(sh.end_time, sw.end_time) << h.name;
+    EXPECT_EQ(sh.probes.channels().size(), sw.probes.channels().size()) << h.name;
+  }
+}
