@@ -82,6 +82,15 @@ void Excitation::tabulate(double t_end, double dt) {
   }
 }
 
+Excitation Excitation::scaled(double f) const {
+  Excitation e = *this;
+  for (auto& h : e.moment_) h.amplitude *= f;
+  for (auto& h : e.elevation_) h.amplitude *= f;
+  for (double& v : e.moment_table_.values()) v *= f;
+  for (double& v : e.elevation_table_.values()) v *= f;
+  return e;
+}
+
 double Excitation::moment(double t) const {
   if (!moment_table_.empty()) return moment_table_(t);
   return ramp_.value(t) * sum(moment_, t);

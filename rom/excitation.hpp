@@ -34,6 +34,9 @@ class Excitation {
   // hundreds of components is then as cheap as one); dt should resolve the highest ω well
   // (ω_max dt <= 0.2 keeps the interpolation error below 1e-5 of each component).
   void tabulate(double t_end, double dt);
+  // The same excitation for a wave f times higher (a linear transfer function: every amplitude,
+  // and any table, times f).
+  Excitation scaled(double f) const;
 
   double moment(double t) const;     // N·m, ramped
   double elevation(double t) const;  // m at the float, ramped

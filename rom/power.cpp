@@ -237,24 +237,29 @@ std::vector<waves::WaveComponent> IrregularPowerProblem::sea_components(const De
   return waves::irregular_sea(Hs, Tp, o.gamma, device.water.depth, n, o.seed, device.water.gravity);
 }
 
-namespace {
-std::vector<waves::WaveComponent> scaled_sea(std::vector<waves::WaveComponent> sea, double Hs) {
-  for (auto& c : sea) c.amplitude *= Hs;
-  return sea;
+std::shared_ptr<const IrregularPowerProblem::UnitSea> IrregularPowerProblem::unit_sea(
+    const Device& device, double Tp, const IrregularOptions& o) {
+  auto u = std::make_shared<UnitSea>();
+  u->components = sea_components(device, 1.0, Tp, o);
+  u->linear = linearise(device, 2 * std::numbers::pi / Tp);
+  u->excitation = Excitation::irregular(device.hydro, u->components,
+                                        device.geometry.sphere_centre.x(), o.ramp_periods * Tp);
+  u->representative = linearise(device, u->excitation.representative_omega());
+  u->incident = capture_width_irregular(0.0, device.diameter(), u->components, device.water);
+  return u;
 }
-}  // namespace
 
 IrregularPowerProblem::IrregularPowerProblem(const Device& device, const Fidelity& fidelity,
                                              double Hs, double Tp, const IrregularOptions& o,
                                              std::shared_ptr<const RadiationStateSpace> memory)
-    : IrregularPowerProblem(device, fidelity, Hs, Tp,
-                            (check_wave(Hs, Tp, device, o.allow_breaking, "--Hs", "--Tp"),
-                             sea_components(device, 1.0, Tp, o)),
-                            o, std::move(memory)) {}
+    : IrregularPowerProblem(
+          device, fidelity, Hs, Tp,
+          (check_wave(Hs, Tp, device, o.allow_breaking, "--Hs", "--Tp"), unit_sea(device, Tp, o)),
+          o, std::move(memory)) {}
 
 IrregularPowerProblem::IrregularPowerProblem(const Device& device, const Fidelity& fidelity,
                                              double Hs, double Tp,
-                                             const std::vector<waves::WaveComponent>& unit_sea,
+                                             std::shared_ptr<const UnitSea> unit,
                                              const IrregularOptions& o,
                                              std::shared_ptr<const RadiationStateSpace> memory)
     : device_(device),
@@ -262,17 +267,18 @@ IrregularPowerProblem::IrregularPowerProblem(const Device& device, const Fidelit
       Hs_(Hs),
       Tp_(Tp),
       options_(o),
+      unit_(std::move(unit)),
       memory_(std::move(memory)) {
   check_wave(Hs, Tp, device, o.allow_breaking, "--Hs", "--Tp");
   if (!(o.record_periods >= 1) || !(o.ramp_periods >= 0))
     throw input::InputError("irregular record: record_periods must be >= 1, ramp_periods >= 0");
   const double total = (o.ramp_periods + o.record_periods) * Tp;
-  components_ = scaled_sea(unit_sea, Hs);
+  components_ = unit_->components;
+  for (auto& c : components_) c.amplitude *= Hs;
   const double wp = 2 * std::numbers::pi / Tp;
-  linear_ = linearise(device, wp);
-  excitation_ = Excitation::irregular(device.hydro, components_, device.geometry.sphere_centre.x(),
-                                      o.ramp_periods * Tp);
-  representative_ = linearise(device, excitation_.representative_omega());
+  linear_ = unit_->linear;
+  excitation_ = unit_->excitation.scaled(Hs);
+  representative_ = unit_->representative;
   // grid for the highest component (4 ωp): ω dt = 0.25, cubic error < 1e-3 of that (tiny)
   // component, < 1e-5 near the peak
   tabulate_to_ = total + Tp;
@@ -316,7 +322,13 @@ ControlResponse IrregularPowerProblem::evaluate(const Control& u) const {
 }
 
 CaptureWidth IrregularPowerProblem::capture_width(double P) const {
-  return capture_width_irregular(P, device_.diameter(), components_, device_.water);
+  // the unit sea's incident power times Hs² (capture_width_irregular of components_)
+  CaptureWidth c = unit_->incident;
+  c.incident_deep *= Hs_ * Hs_;
+  c.incident_finite *= Hs_ * Hs_;
+  c.cwr_deep = P / (device_.diameter() * c.incident_deep);
+  c.cwr_finite = P / (device_.diameter() * c.incident_finite);
+  return c;
 }
 
 namespace {

@@ -135,11 +135,19 @@ class IrregularPowerProblem {
   IrregularPowerProblem(const Device& device, const Fidelity& fidelity, double Hs, double Tp,
                         const IrregularOptions& options = {},
                         std::shared_ptr<const RadiationStateSpace> memory = nullptr);
-  // The same with the sea given: `unit_sea` = sea_components(device, 1, Tp, options), scaled
-  // here by Hs (a_i ∝ Hs), so a power matrix draws each Tp's sea once for all its Hs.
+  // One Tp's sea at Hs = 1 m with what depends on it alone (the excitation harmonics, the
+  // linear coefficients, the incident power), shared by a power matrix's Hs: a_i, the moment
+  // harmonics and the excitation scale with Hs, the incident power with Hs².
+  struct UnitSea {
+    std::vector<waves::WaveComponent> components;
+    Excitation excitation;  // not tabulated
+    LinearCoefficients linear, representative;
+    CaptureWidth incident;  // incident_deep, incident_finite at Hs = 1 m
+  };
+  static std::shared_ptr<const UnitSea> unit_sea(const Device& device, double Tp,
+                                                 const IrregularOptions& options);
   IrregularPowerProblem(const Device& device, const Fidelity& fidelity, double Hs, double Tp,
-                        const std::vector<waves::WaveComponent>& unit_sea,
-                        const IrregularOptions& options,
+                        std::shared_ptr<const UnitSea> unit, const IrregularOptions& options,
                         std::shared_ptr<const RadiationStateSpace> memory = nullptr);
   // The sea the options ask for (JONSWAP, components and seed), not checked against breaking.
   static std::vector<waves::WaveComponent> sea_components(const Device& device, double Hs,
@@ -168,6 +176,7 @@ class IrregularPowerProblem {
   std::vector<waves::WaveComponent> components_;
   LinearCoefficients linear_;
   IrregularOptions options_;
+  std::shared_ptr<const UnitSea> unit_;
   LinearCoefficients representative_;  // at the excitation's representative ω (I_a, B)
   Excitation excitation_;              // not tabulated: the model's copy is
   std::shared_ptr<const RadiationStateSpace> memory_;

@@ -36,13 +36,13 @@ PowerMatrix power_matrix(const Device& device, const Fidelity& fidelity,
     memory = std::make_shared<const RadiationStateSpace>(fit_radiation(device.hydro));
   long evaluations = 0;
   // each Tp's sea once, at Hs = 1 m (amplitudes scale with Hs)
-  std::vector<std::vector<waves::WaveComponent>> seas(nt);
+  std::vector<std::shared_ptr<const IrregularPowerProblem::UnitSea>> seas(nt);
   std::vector<std::string> sea_error(nt);
 #pragma omp parallel for schedule(dynamic)
   for (long j = 0; j < static_cast<long>(nt); ++j) {
     try {
-      seas[static_cast<std::size_t>(j)] = IrregularPowerProblem::sea_components(
-          device, 1.0, o.Tp[static_cast<std::size_t>(j)], o.irregular);
+      seas[static_cast<std::size_t>(j)] =
+          IrregularPowerProblem::unit_sea(device, o.Tp[static_cast<std::size_t>(j)], o.irregular);
     } catch (const std::exception& e) {
       sea_error[static_cast<std::size_t>(j)] = e.what();
     }

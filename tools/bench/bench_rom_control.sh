@@ -12,7 +12,7 @@
 # Times: wec's own JSON fields (optimise_seconds; power_matrix.json wall_seconds, which includes
 # reading the device file), so process start-up is not counted; numpy: time.perf_counter around
 # the matrix after reading its inputs.
-# Usage: bash tools/bench/bench_rom_control.sh [DEVICE] [RUNS] [MATRIX_RUNS]
+# Usage: bash tools/bench/bench_rom_control.sh [DEVICE] [RUNS] [MATRIX_RUNS]  (MATRIX_RUNS 0: skip (6))
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 WEC=${WEC:-build/tools/wec}
@@ -66,6 +66,6 @@ pk = [load(f"pmk{i}/power_matrix.json") for i in range(1, runs + 1)]
 line("(5) 10x10 matrix, linear, C and K_pto optimised", [x["wall_seconds"] for x in pk], "ms", 1e3,
      f"; {pk[0]['evaluations']} evaluations")
 pn = [load(f"pmn{i}/power_matrix.json") for i in range(1, mruns + 1)]
-line("(6) 10x10 matrix, nonlinear-hydrostatics, C optimised", [x["wall_seconds"] for x in pn], "s",
+if pn: line("(6) 10x10 matrix, nonlinear-hydrostatics, C optimised", [x["wall_seconds"] for x in pn], "s",
      1, f"; {pn[0]['evaluations']} evaluations")
 PY
