@@ -45,9 +45,12 @@ void BodyCoupling::index(const Particles& p) {
   // in slot order: the order of the load sums
   load_particles_.clear();
   if (!active_) return;
-  for (std::size_t k = 0; k < p.size(); ++k)
-    if (p.body[k] >= 0 && p.kind[k] == static_cast<int>(ParticleKind::body))
-      load_particles_.push_back(static_cast<std::uint32_t>(k));
+  select_indices(
+      p.size(),
+      [&p](std::size_t k) {
+        return p.body[k] >= 0 && p.kind[k] == static_cast<int>(ParticleKind::body);
+      },
+      load_particles_);
 }
 
 template <int Dim>

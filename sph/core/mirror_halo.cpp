@@ -14,13 +14,14 @@ MirrorHalo::MirrorHalo(double plane_y, const std::array<double, 3>& lower,
 void MirrorHalo::build(const double* position, const int* kind, std::size_t n, double radius) {
   constexpr int kFluid = static_cast<int>(ParticleKind::fluid);
   // the sources: every particle nearer the plane than the radius, in slot order
-  source_.clear();
-  for (std::size_t i = 0; i < n; ++i)
-    if (position[i * 3 + 1] - y0_ < radius) source_.push_back(static_cast<std::uint32_t>(i));
+  select_indices(
+      n, [&](std::size_t i) { return position[i * 3 + 1] - y0_ < radius; }, source_);
   // their images, sorted by cell (a stable sort of the slot order: deterministic)
   const std::size_t m = source_.size();
   position_.resize(3 * m);
-  for (std::size_t k = 0; k < m; ++k) {
+  const std::ptrdiff_t sm0 = static_cast<std::ptrdiff_t>(m);
+#pragma omp parallel for schedule(static) if (sm0 > kParallelMin)
+  for (std::ptrdiff_t k = 0; k < sm0; ++k) {
     const double* x = position + 3 * source_[k];
     position_[3 * k] = x[0];
     position_[3 * k + 1] = 2.0 * y0_ - x[1];
@@ -29,7 +30,9 @@ void MirrorHalo::build(const double* position, const int* kind, std::size_t n, d
   cells_.build(position_.data(), m, order_);
   std::vector<std::uint32_t> sorted(m);
   scratch_.resize(3 * m);
-  for (std::size_t k = 0; k < m; ++k) {
+  const std::ptrdiff_t sm = static_cast<std::ptrdiff_t>(m);
+#pragma omp parallel for schedule(static) if (sm > kParallelMin)
+  for (std::ptrdiff_t k = 0; k < sm; ++k) {
     sorted[k] = source_[order_[k]];
     for (int d = 0; d < 3; ++d) scratch_[3 * k + d] = position_[3 * order_[k] + d];
   }

@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace wec::sph {
@@ -52,6 +53,39 @@ void inclusive_scan_offsets(std::vector<T>& out) {
       running += out[k + 1];
       out[k + 1] = running;
     }
+  }
+}
+
+// The indices k in [0, n) with keep(k), ascending (a stable compaction), into `out`, found in
+// parallel over static thread ranges; the same list for any thread count.
+template <class Keep>
+void select_indices(std::size_t n, Keep&& keep, std::vector<std::uint32_t>& out) {
+  if (n < static_cast<std::size_t>(kParallelMin)) {
+    out.clear();
+    for (std::size_t k = 0; k < n; ++k)
+      if (keep(k)) out.push_back(static_cast<std::uint32_t>(k));
+    return;
+  }
+  std::vector<std::size_t> start;
+#pragma omp parallel
+  {
+    const int t = omp_get_thread_num(), threads = omp_get_num_threads();
+#pragma omp single
+    start.assign(static_cast<std::size_t>(threads) + 1, 0);
+    std::size_t first, last;
+    static_range(n, t, threads, first, last);
+    std::size_t count = 0;
+    for (std::size_t k = first; k < last; ++k) count += keep(k) ? 1 : 0;
+    start[static_cast<std::size_t>(t) + 1] = count;
+#pragma omp barrier
+#pragma omp single
+    {
+      for (int s = 1; s <= threads; ++s) start[s] += start[s - 1];
+      out.resize(start[static_cast<std::size_t>(threads)]);
+    }
+    std::size_t at = start[static_cast<std::size_t>(t)];
+    for (std::size_t k = first; k < last; ++k)
+      if (keep(k)) out[at++] = static_cast<std::uint32_t>(k);
   }
 }
 

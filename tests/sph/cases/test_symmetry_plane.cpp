@@ -205,3 +205,23 @@ TEST(SymmetryPlane, ResumedHalfRunRepeatsTheUninterruptedOne) {
   EXPECT_EQ(a.simulation->particles().position, b.simulation->particles().position);
   EXPECT_EQ(a.simulation->particles().density, b.simulation->particles().density);
 }
+
+// Thread independence in 3D with the plane and a moving body (the parallel cell sort, list
+// offsets, images and load list): the half float decay steps bit-identically on 1 and 2 threads.
+TEST(SymmetryPlane, HalfFloatIsBitIdenticalOnOneAndTwoThreads) {
+  const int before = omp_get_max_threads();
+  auto run = [](int threads) {
+    omp_set_num_threads(threads);
+    Scene s = wec::sph::load_scene(scenetest::case_file("wavestar_decay_half_3d.toml"),
+                                   {"domain.dp=0.2"});
+    EXPECT_GT(s.simulation->particles().size(), 8192u);  // the threaded paths run
+    for (int k = 0; k < 25; ++k) s.simulation->step();
+    return s.simulation->save();
+  };
+  const SimulationState one = run(1), two = run(2);
+  omp_set_num_threads(before);
+  EXPECT_EQ(one.reals.at("position"), two.reals.at("position"));
+  EXPECT_EQ(one.reals.at("velocity"), two.reals.at("velocity"));
+  EXPECT_EQ(one.reals.at("density"), two.reals.at("density"));
+  EXPECT_EQ(one.reals.at("body.float"), two.reals.at("body.float"));
+}
