@@ -142,12 +142,16 @@ int run_scene(const RunOptions& opt) {
   if (!opt.quiet)
     std::printf(
         "wec run %s: %dD, %zu particles (%zu fluid), dp = %g m, h = %g m, c0 = %.4g m/s, "
-        "%s, %s; %d thread%s; output in %s/\n",
+        "%s, %s%s; %d thread%s; output in %s/\n",
         opt.scene.c_str(), settings.dim, sim.particles().size(), sim.fluid_count(), settings.dp,
         settings.h, settings.eos.c0,
         ("density diffusion " + sph::to_string(settings.model.diffusion)).c_str(),
-        ("viscosity " + sph::to_string(settings.model.viscosity)).c_str(), threads,
-        threads == 1 ? "" : "s", dir.c_str());
+        ("viscosity " + sph::to_string(settings.model.viscosity)).c_str(),
+        settings.symmetry_y ? fmt::format(", symmetry plane y = {:g} m (the half domain above it)",
+                                          *settings.symmetry_y)
+                                  .c_str()
+                            : "",
+        threads, threads == 1 ? "" : "s", dir.c_str());
   if (opt.resume.empty()) record();
 
   // ---- the run ----
