@@ -80,6 +80,7 @@ PlannedRun read_common(const Section& s, RunKind kind, const fs::path& base) {
   PlannedRun r;
   r.kind = kind;
   r.where = s.where();
+  r.key = s.path();
   r.name = s.string("name");
   if (r.name.empty() || r.name.find_first_of("/\\ ") != std::string::npos || r.name[0] == '.')
     s.fail("name", fmt::format("'{}' is not a plain folder name", r.name));
@@ -213,22 +214,32 @@ CalibrationPlan read_calibration_plan(const std::string& file,
       throw InputError(fmt::format("{}: incident run '{}' has period {} s, not {} s", r->where,
                                    r->incident, e->period, r->period));
   }
+  // a plan-wide condition is reported at the run that breaks it, or at the missing kind's key
+  auto fail_at = [](const PlannedRun& r, const std::string& message) {
+    throw InputError(fmt::format("{}: key '{}.period': {}", r.where, r.key, message));
+  };
   std::set<double> forced_periods, fixed_periods;
   for (const auto* r : plan.of_kind(RunKind::forced)) forced_periods.insert(r->period);
   for (const auto* r : plan.of_kind(RunKind::fixed)) fixed_periods.insert(r->period);
-  if (forced_periods != fixed_periods)
-    throw InputError(fmt::format(
-        "{}: forced-oscillation periods ({}) and fixed-float periods ({}) must be the same set "
-        "(they make one table over ω)",
-        file, periods_text(forced_periods), periods_text(fixed_periods)));
+  if (forced_periods != fixed_periods) {
+    const std::string message = fmt::format(
+        "forced-oscillation periods ({}) and fixed-float periods ({}) must be the same set (they "
+        "make one table over ω)",
+        periods_text(forced_periods), periods_text(fixed_periods));
+    for (const auto& r : plan.runs)
+      if ((r.kind == RunKind::forced && !fixed_periods.count(r.period)) ||
+          (r.kind == RunKind::fixed && !forced_periods.count(r.period)))
+        fail_at(r, message);
+  }
   for (double T : forced_periods) {
-    int n = 0;
-    for (const auto* r : plan.of_kind(RunKind::forced)) n += r->period == T;
-    if (n < 2)
-      throw InputError(fmt::format(
-          "{}: forced oscillation at period {} s needs two amplitudes (to separate B from B_q), "
-          "the plan has {}",
-          file, T, n));
+    std::vector<const PlannedRun*> at_T;
+    for (const auto* r : plan.of_kind(RunKind::forced))
+      if (r->period == T) at_T.push_back(r);
+    if (at_T.size() < 2)
+      fail_at(*at_T.front(),
+              fmt::format("forced oscillation at period {} s needs two amplitudes (to separate B "
+                          "from B_q), the plan has {}",
+                          T, at_T.size()));
   }
   const std::size_t n_decay = plan.of_kind(RunKind::free_decay).size();
   // B_q not from the decays: free decays become optional checks (natural period)
@@ -236,12 +247,18 @@ CalibrationPlan read_calibration_plan(const std::string& file,
                                  : plan.allow_incomplete                                      ? 1
                                                                                               : 2;
   const std::size_t need_periods = plan.allow_incomplete ? 1 : 5;
-  if (n_decay < need_decay || forced_periods.size() < need_periods)
-    throw InputError(fmt::format(
-        "{}: a calibration needs {} or more [[free_decay]] runs (has {}) and forced/fixed runs at "
-        "{} or more periods (has {}){}",
-        file, need_decay, n_decay, need_periods, forced_periods.size(),
-        plan.allow_incomplete ? "" : "; set calibration.allow_incomplete = true for a draft"));
+  const std::string draft =
+      plan.allow_incomplete ? "" : "; set calibration.allow_incomplete = true for a draft";
+  if (n_decay < need_decay)
+    throw InputError(
+        fmt::format("{}: key 'free_decay': a calibration needs {} or more "
+                    "[[free_decay]] runs, the plan has {}{}",
+                    file, need_decay, n_decay, draft));
+  if (forced_periods.size() < need_periods)
+    throw InputError(
+        fmt::format("{}: key 'forced': a calibration needs forced/fixed runs at {} or "
+                    "more periods, the plan has {}{}",
+                    file, need_periods, forced_periods.size(), draft));
   return plan;
 }
 

@@ -36,6 +36,7 @@ struct PlannedRun {
   std::string name;           // folder under the runs directory, unique in the plan
   std::string scene;          // scene file (resolved against the plan's folder)
   std::string where;          // file:line:col of the run's table, for messages
+  std::string key;            // its dotted key, e.g. "forced[2]", for messages
   double start = 0.0;         // s: free decay, release time (samples before it are ignored)
   double period = 0.0;        // s: forced, fixed, empty tank
   double settle = 0.0;        // s: forced, fixed: ignore samples before

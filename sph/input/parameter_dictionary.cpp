@@ -11,6 +11,27 @@
 
 namespace wec::input {
 
+namespace {
+// Control characters of a quoted value (a newline, a carriage return) written as escapes (\n,
+// \r, \xNN), so that a message stays one line on a terminal and in a log.
+std::string one_line(const std::string& message) {
+  std::string out;
+  out.reserve(message.size());
+  for (const char c : message) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n')
+      out += "\\n";
+    else if (c == '\r')
+      out += "\\r";
+    else if (u < 0x20 || u == 0x7f)
+      out += fmt::format("\\x{:02x}", u);
+    else
+      out += c;
+  }
+  return out;
+}
+}  // namespace
+
 bool Range::contains(double v) const {
   if (!std::isfinite(v)) return false;
   if (min_open ? !(v > min) : !(v >= min)) return false;
@@ -219,7 +240,7 @@ std::string Section::where(const std::string& key) const {
 }
 
 void Section::fail(const std::string& key, const std::string& message) const {
-  throw InputError(fmt::format("{}: key '{}': {}", where(key), path(key), message));
+  throw InputError(one_line(fmt::format("{}: key '{}': {}", where(key), path(key), message)));
 }
 
 bool Section::has(const std::string& key) const {

@@ -224,8 +224,8 @@ TEST(Calibrate, ARunStoppedByASignalIsContinuedNotReused) {
   expect_continued_not_reused(dir, false);
 }
 
-// Files written before `target_end_time` existed: the scene's [time] end stands for it, unless
-// the run had --set edits (only listed in comments, so the file's end may not be the run's).
+// Files written before `target_end_time` existed: the scene's [time] end stands for it, with the
+// run's `--set` edits (listed as trailing comments, as `wec run` stores them) applied.
 TEST(RunRecord, FilesWithoutTargetEndTimeCompareWithTheScenesEnd) {
   TempDir dir("run_record_scene_end");
   auto write = [&](const std::string& name, const std::string& scene) {
@@ -240,11 +240,15 @@ TEST(RunRecord, FilesWithoutTargetEndTimeCompareWithTheScenesEnd) {
   };
   write("short", "[time]\nend = 11.2\n");
   write("whole", "[time]\nend = 8.9\n");
-  write("edited", "# --set time.end=8.9\n[time]\nend = 11.2\n");
+  write("edited", "[time]\nend = 11.2\n\n# --set time.end=8.9");
+  write("edited_longer", "[time]\nend = 8.9\n\n# --set time.end=11.2");
+  write("edited_elsewhere", "[time]\nend = 11.2\n\n# --set domain.dp=0.1");
   write("no_end", "[case]\nname = \"x\"\n");
   EXPECT_FALSE(read_run_record(dir.file("short")).finished());
   EXPECT_TRUE(read_run_record(dir.file("whole")).finished());
   EXPECT_TRUE(read_run_record(dir.file("edited")).finished());
+  EXPECT_FALSE(read_run_record(dir.file("edited_longer")).finished());
+  EXPECT_FALSE(read_run_record(dir.file("edited_elsewhere")).finished());
   EXPECT_TRUE(read_run_record(dir.file("no_end")).finished());
 }
 
@@ -479,6 +483,9 @@ TEST(CalibrationPlan, BadPlansGetClearErrors) {
                                         "\"scenes/forced_T190_a120.toml\"\nperiod = 9.0\n";
   const std::string periods = message_of([&] { read_calibration_plan(plan); });
   EXPECT_NE(periods.find("must be the same set"), std::string::npos) << periods;
+  // located at the run that breaks it (plan-wide conditions name a key too: tests/data/fuzz/plan)
+  EXPECT_NE(periods.find("plan.toml:"), std::string::npos) << periods;
+  EXPECT_NE(periods.find("].period': forced-oscillation periods"), std::string::npos) << periods;
 }
 
 TEST(CalibrationPlan, TooFewRunsNeedAllowIncomplete) {
