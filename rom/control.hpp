@@ -40,6 +40,7 @@ struct ControlResponse {
   double pitch_down = 0;      // excursion below θ_eq, rad
   double force = 0;           // PTO force on the cylinder, N (rotary: moment, N·m)
   double stroke = 0;          // cylinder stroke about θ_eq, m (rotary: rad)
+  bool runaway = false;       // the float capsized or ran away (time domain): no mean, P = 0
 };
 
 struct Limits {

@@ -48,6 +48,10 @@ Simulation simulate(const PitchModel& model, const Schedule& s, const Tolerances
     cv.advance(next);
     t = next;
     if (s.record) record(t);
+    if (std::abs(cv.state()[0] - model.theta_eq()) > s.runaway_excursion) {
+      out.runaway = true;
+      break;
+    }
     if (started) {
       const double* y = cv.state().data();
       out.theta_min = std::min(out.theta_min, y[0]);
@@ -62,6 +66,16 @@ Simulation simulate(const PitchModel& model, const Schedule& s, const Tolerances
     }
   }
   const auto y = cv.state();
+  out.steps = cv.steps();
+  if (out.runaway) {  // no mean: the excursion and the PTO at the stop, for the limits
+    const double phi = y[0] - model.theta_eq();
+    out.theta_min = std::min(out.theta_min, y[0]);
+    out.theta_max = std::max(out.theta_max, y[0]);
+    out.amplitude = out.pitch_rms = std::abs(phi);
+    out.force_max = out.force_rms = std::abs(model.pto_force(y.data()));
+    out.stroke_max = out.stroke_rms = std::abs(model.pto_stroke(y.data()));
+    return out;
+  }
   const double span = s.t_end - s.average_from;
   auto mean = [&](PitchModel::Accumulator a) {
     const std::size_t k = model.accumulator(a);
@@ -146,6 +160,7 @@ bool uses_frequency_domain(const Device& device, const Fidelity& f, bool time_do
 namespace {
 ControlResponse regular_response(const Simulation& s, double theta_eq) {
   ControlResponse r;
+  r.runaway = s.runaway;
   r.mean_power = s.mean_power;
   r.supplied_power = s.supplied_power;
   r.pitch_up = s.theta_max - theta_eq;
@@ -157,6 +172,7 @@ ControlResponse regular_response(const Simulation& s, double theta_eq) {
 
 ControlResponse irregular_response(const Simulation& s) {
   ControlResponse r;
+  r.runaway = s.runaway;
   r.mean_power = s.mean_power;
   r.supplied_power = s.supplied_power;
   r.pitch_up = r.pitch_down = 2 * s.pitch_rms;

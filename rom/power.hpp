@@ -21,6 +21,9 @@ struct Schedule {
   double t_end = 0;         // s
   double check_dt = 0;      // s: θ extremes checked (and series sampled) at this interval
   bool record = false;      // keep the time series at check_dt
+  // stop when |θ − θ_eq| passes this (the float capsizes or runs away, e.g. under a negative PTO
+  // spring stronger than what the hydrostatics can restore at large angles)
+  double runaway_excursion = 3.141592653589793;  // rad, π: half a turn about the hinge
 };
 
 struct TimeSeries {
@@ -42,6 +45,7 @@ struct Simulation {
   double pitch_rms = 0, force_rms = 0, stroke_rms = 0;
   double average_from = 0;  // start of the averaging window, s
   double duration = 0;      // averaging window, s
+  bool runaway = false;     // stopped early: |θ − θ_eq| passed the schedule's runaway_excursion
   long steps = 0;
   TimeSeries series;
 };

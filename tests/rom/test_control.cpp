@@ -198,6 +198,22 @@ TEST(Control, TimeDomainMatrixCellIsTheFullOptimum) {
   EXPECT_LT(m.evaluations, full.evaluations + 25);      // 3 + BOBYQA short, 1 long, FD seed
 }
 
+// A negative spring stronger than the hydrostatics at large angles capsizes the nonlinear
+// float: the integration stops at |θ − θ_eq| = π and the evaluation counts as zero power past
+// any pitch limit, instead of integrating a runaway for minutes.
+TEST(Control, ARunawayFloatStopsTheIntegration) {
+  const Device d =
+      read_device_file(std::string(WECSPH_SOURCE_DIR) + "/cases/wavestar_1to10.linear-theory.toml");
+  const RegularPowerProblem p(d, Fidelity::parse("nonlinear-hydrostatics"), 0.25, 2.8);
+  const Simulation s = p.run(Control{6450, -14780});
+  EXPECT_TRUE(s.runaway);
+  const ControlResponse r = p.evaluate(Control{6450, -14780});
+  EXPECT_TRUE(r.runaway);
+  EXPECT_EQ(r.mean_power, 0.0);
+  EXPECT_GT(std::max(r.pitch_up, r.pitch_down), M_PI);
+  EXPECT_FALSE(p.run(Control{20410, -9477}).runaway);
+}
+
 TEST(Control, DeviceLimitsComeFromTheEndStopsAndThePto) {
   PtoSpec pto;
   pto.end_stops = std::array<double, 2>{-0.3, 0.5};

@@ -370,7 +370,8 @@ void run_optimise(const RomOptions& o, const WaveOptions& w, const DampingOption
         cw.cwr_deep, cw.incident_deep, cw.cwr_finite, cw.incident_finite);
     fmt::print(
         "  motion      pitch +{:.4g}/-{:.4g} rad, PTO force {:.5g} {}, stroke {:.4g} {} ({})\n",
-        res.r.pitch_up, res.r.pitch_down, res.r.force, fu, res.r.stroke, su, amp);
+        res.r.pitch_up, res.r.pitch_down, res.r.force, fu, res.r.stroke, su,
+        res.r.runaway ? "RUNAWAY: the float capsized, integration stopped" : amp);
     fmt::print("  limits      {}\n", limits_text(co.limits, fu));
     fmt::print("  active      {}{}{}\n", active,
                res.constrained ? " (NLopt COBYLA with inequality constraints, no penalty)" : "",
