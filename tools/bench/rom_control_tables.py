@@ -55,7 +55,8 @@ def main():
             except subprocess.CalledProcessError:
                 print(f"| {T} | refused (see `wec optimise`) | | | | | | | | |")
                 continue
-            act = lambda r: "pitch" if r["active_limits"] else "–"
+            act = lambda r: ("NO FEASIBLE CONTROL" if not r["feasible"]
+                             else "pitch" if r["active_limits"] else "–")
             print(f"| {T} | {fmt(d['C_opt'])} | {d['P_opt']:.2f} | {act(d)} | {fmt(k['C_opt'])} "
                   f"| {fmt(k['K_pto'])} | {k['P_opt']:.2f} | {k['supplied_power']:.2f} | "
                   f"{act(k)} | ×{k['P_opt'] / d['P_opt']:.2f} |")
@@ -69,7 +70,7 @@ def main():
             k = optimise(a.wec, a.device, w + lim + ["--control", "damping+stiffness"], tmp)
             print(f"| {C:g} | {d['P_opt']:.2f} | {max(d['pitch_up'], d['pitch_down']):.3f} | "
                   f"{fmt(k['C_opt'])} | {k['P_opt']:.2f} | {fmt(k['K_pto'])} | {k['supplied_power']:.2f} | "
-                  f"{'pitch' if k['active_limits'] else '–'} |")
+                  f"{'NO FEASIBLE CONTROL' if not k['feasible'] else 'pitch' if k['active_limits'] else '–'} |")
 
 
 if __name__ == "__main__":
