@@ -42,14 +42,15 @@ Eigen::Vector3d rotation_axis(const Section& s, int dim) {
   const Eigen::Vector3d minus_y(0, -1, 0);
   if (dim == 2) return minus_y;
   const Eigen::Vector3d a = scene_vector(s, "axis", 3, minus_y);
-  if (!(a.norm() > 0.0)) s.fail("axis", "must be a non-zero vector");
+  // (a norm that overflows to inf would normalise to zero)
+  if (!(a.norm() > 0.0) || !std::isfinite(a.norm())) s.fail("axis", "must be a non-zero vector");
   return a.normalized();
 }
 
 Eigen::Vector3d direction(const Section& s, const std::string& key, int dim,
                           const Eigen::Vector3d& fallback) {
   const Eigen::Vector3d d = scene_vector(s, key, dim, fallback);
-  if (!(d.norm() > 0.0)) s.fail(key, "must be a non-zero vector");
+  if (!(d.norm() > 0.0) || !std::isfinite(d.norm())) s.fail(key, "must be a non-zero vector");
   return d.normalized();
 }
 

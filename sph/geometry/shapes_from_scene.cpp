@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
 #include <Eigen/Geometry>
 
 #include "sph/bodies/motion_builder.hpp"
@@ -62,6 +63,11 @@ geometry::ShapePtr build_scene_shape(const std::string& shape, const Section& bo
   return nullptr;
 }
 
+// How many lattice points a body's fill may visit per particle of the scene's budget: 1e9 (about
+// a minute of sdf evaluations) at the default max_particles; the 1:10 float with its arm at
+// dp 0.05 m visits 3.5e4 lattice points of its bounds (4.4e6 for particles = "surface").
+constexpr double kFillPointsPerParticle = 200.0;
+
 std::optional<BodyParticles> build_shape_particles(const std::string& shape, const Section& body,
                                                    const SceneContext& ctx) {
   auto solid = build_scene_shape(shape, body, ctx.dim);
@@ -91,6 +97,21 @@ std::optional<BodyParticles> build_shape_particles(const std::string& shape, con
       turn = Eigen::AngleAxisd(theta0, axis).toRotationMatrix();
       solid = geometry::rotated_about(solid, pivot, axis, theta0);
     }
+  }
+  // the fills visit every lattice point of the solid's bounds (the surface fill a lattice dp/5):
+  // refuse a solid whose bounds would keep them busy for longer than the particle budget allows
+  {
+    const geometry::Aabb b = upright->bounds();
+    const bool surface = body.string("particles", "lattice") == "surface";
+    const double step = surface ? ctx.dp / 5.0 : ctx.dp;
+    double points = 1.0;
+    for (int d = 0; d < 3; ++d)
+      if (ctx.dim == 3 || d != 1) points *= (b.hi[d] - b.lo[d]) / step + 1.0;
+    if (!(points <= kFillPointsPerParticle * static_cast<double>(ctx.max_particles)))
+      body.fail("shape",
+                fmt::format("the solid's bounds span {:.3g} lattice points: the fill would "
+                            "visit more than {:g} per particle of max_particles = {}",
+                            points, kFillPointsPerParticle, ctx.max_particles));
   }
   const geometry::Lattice lattice = geometry::Lattice::centred(ctx.dim, ctx.dp);
   const long long layers =

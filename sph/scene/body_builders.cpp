@@ -22,8 +22,13 @@ BodyParticles build_body_particles(const std::string& shape, const input::Sectio
     const auto lo = body.numbers("lower", dim);
     const auto hi = body.numbers("upper", dim);
     std::array<long long, 3> count{1, 1, 1};
+    double points = 1.0;
     for (std::size_t d = 0; d < dim; ++d) {
       if (!(hi[d] > lo[d])) body.fail("upper", "must be above 'lower' in every coordinate");
+      points *= std::max(1.0, std::round((hi[d] - lo[d]) / ctx.dp));
+      if (!(points <= static_cast<double>(ctx.max_particles)))
+        body.fail("upper", fmt::format("the box holds more than max_particles = {} particles",
+                                       ctx.max_particles));
       count[d] = std::max(1LL, std::llround((hi[d] - lo[d]) / ctx.dp));
       out.solid_lower[d] = lo[d];
       out.solid_upper[d] = hi[d];

@@ -67,6 +67,25 @@ void for_each_wall_point(int dim, const Box& tank, double dp, long long layers, 
       }
 }
 
+// Lattice spacings along any axis of the tank or a block above which a scene is refused: counts
+// of lattice points then fit a long long, and no fill runs for days.
+constexpr double kMaxSpacings = 1e7;
+
+// The number of points for_each_wall_point visits, from the lattice's extent (no visit).
+double wall_point_count(int dim, const Box& tank, double dp, long long layers, bool lid,
+                        bool open_lower_y) {
+  double all = 1.0, interior = 1.0;
+  for (int d = 0; d < dim; ++d) {
+    const double inside = std::max(1.0, std::floor((tank.upper[d] - tank.lower[d]) / dp + 1e-9));
+    double span = inside + 2.0 * static_cast<double>(layers);
+    if (d == dim - 1 && !lid) span -= static_cast<double>(layers);
+    if (d == 1 && dim == 3 && open_lower_y) span -= static_cast<double>(layers);
+    all *= span;
+    interior *= inside;
+  }
+  return all - interior;
+}
+
 struct FluidBlock {
   std::array<double, 3> lower{}, upper{}, velocity{};
   std::array<long long, 3> count{1, 1, 1};
@@ -154,9 +173,15 @@ Scene build_scene(input::Dictionary& dictionary) {
   Section tank = root.section("tank");
   const auto tank_lo = tank.numbers("lower", udim);
   const auto tank_hi = tank.numbers("upper", udim);
-  for (std::size_t d = 0; d < udim; ++d)
+  for (std::size_t d = 0; d < udim; ++d) {
     if (!(tank_hi[d] - tank_lo[d] >= dp))
       tank.fail("upper", "the tank must be at least dp larger than 'lower' in every coordinate");
+    // (counts of lattice points stay far inside long long, and llround never overflows)
+    if (!((tank_hi[d] - tank_lo[d]) / dp < kMaxSpacings))
+      domain.fail("dp", fmt::format("the tank spans {:.3g} spacings dp along one axis, more than "
+                                    "{:.0e}: dp is too small for it",
+                                    (tank_hi[d] - tank_lo[d]) / dp, kMaxSpacings));
+  }
   scene.tank = {vec3(tank_lo), vec3(tank_hi)};
   const bool lid = tank.boolean("lid", false);
   const long long layers = tank.integer(
@@ -183,6 +208,8 @@ Scene build_scene(input::Dictionary& dictionary) {
     blk.hydrostatic = b.boolean("hydrostatic", true);
     for (std::size_t d = 0; d < udim; ++d) {
       if (!(hi[d] > lo[d])) b.fail("upper", "must be above 'lower' in every coordinate");
+      if (!((hi[d] - lo[d]) / dp < kMaxSpacings))
+        b.fail("upper", "the block spans more spacings dp than the tank can hold");
       blk.count[d] = std::max(1LL, std::llround((hi[d] - lo[d]) / dp));
     }
     // inside the tank, clear of its walls
@@ -226,6 +253,7 @@ Scene build_scene(input::Dictionary& dictionary) {
   ctx.eos = TaitEos{rho0, c0, gamma};
   ctx.gravity = vec3(gravity_v);
   if (symmetry) ctx.symmetry_y = tank_lo[1];
+  ctx.max_particles = max_particles;
 
   // ---- bodies ----
   struct PendingBody {
@@ -327,13 +355,15 @@ Scene build_scene(input::Dictionary& dictionary) {
   dictionary.check_all_used();
 
   // ---- the particle budget, before any particle is made ----
-  long long count = 0;
-  for_each_wall_point(dim, scene.tank, dp, layers, lid, symmetry, [&](const double*) { ++count; });
-  for (const auto& b : blocks) count += b.count[0] * b.count[1] * b.count[2];
-  for (const auto& b : pending) count += static_cast<long long>(b.particles.position.size() / udim);
-  if (count > max_particles)
+  // (counted, not made: the walls from the lattice's extent, so a tiny dp is refused at once)
+  double count = wall_point_count(dim, scene.tank, dp, layers, lid, symmetry);
+  for (const auto& b : blocks)
+    count += static_cast<double>(b.count[0]) * static_cast<double>(b.count[1]) *
+             static_cast<double>(b.count[2]);
+  for (const auto& b : pending) count += static_cast<double>(b.particles.position.size() / udim);
+  if (count > static_cast<double>(max_particles))
     domain.fail(domain.has("max_particles") ? "max_particles" : "dp",
-                fmt::format("the scene makes {} particles, more than max_particles = {}", count,
+                fmt::format("the scene makes {:.0f} particles, more than max_particles = {}", count,
                             max_particles));
 
   // ---- particles: fluid blocks, tank walls, bodies (ids in that order) ----
@@ -381,6 +411,10 @@ Scene build_scene(input::Dictionary& dictionary) {
       particles.add(x, zero, rho, ParticleKind::wall, 0);
     });
     t.count = particles.size() - static_cast<std::size_t>(t.first_id);
+    if (static_cast<double>(t.count) !=
+        wall_point_count(dim, scene.tank, dp, layers, lid, symmetry))
+      throw std::logic_error(
+          "build_scene: the wall count of the particle budget is not the walls'");
     t.motion = std::make_unique<FixedMotion>();
     bodies.push_back(std::move(t));
   }

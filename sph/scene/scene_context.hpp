@@ -16,6 +16,7 @@ struct SceneContext {
   TaitEos eos;
   std::array<double, 3> gravity{};
   std::optional<double> symmetry_y;  // [domain] symmetry = "y": the plane y = tank.lower[1]
+  long long max_particles = 0;       // [domain] max_particles (a body's fill is bounded by it)
   double mass() const;               // of one particle
 };
 

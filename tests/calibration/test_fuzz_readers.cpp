@@ -343,9 +343,8 @@ class Harness {
 
 struct Outcome {
   bool accepted = false;
-  bool skipped = false;  // a scene that asks the reader for too much work (scene_work_is_bounded)
-  std::string refusal;   // InputError's message
-  std::string failure;   // non-empty: a finding (another exception, a malformed message)
+  std::string refusal;  // InputError's message
+  std::string failure;  // non-empty: a finding (another exception, a malformed message)
 };
 
 // A refusal names where: "FILE:LINE:COL: ..." or "FILE: ... 'KEY' ...", one line.
@@ -383,79 +382,9 @@ class PlanFolder {
   fs::path dir_;
 };
 
-// The scene reader does work proportional to the particles it would make before it compares
-// their number with max_particles: it visits every lattice point of the tank box one at a time
-// to count the wall particles (a mutated dp of 1e-7 makes cases/dam_break_2d.toml loop for
-// hours), and it samples each body's particles first (a float with cylinder_height = 1e5). Both
-// are reported to the scene reader's owner; until the reader bounds its count before that work,
-// inputs that ask for it are not read here (counted as "not read"): a tank lattice of more than
-// kMaxLatticePoints points, or a body whose shape lengths or positions (the keys of
-// sph/geometry/shapes_from_scene.cpp) reach beyond twice the tank's extent from it. Delete this
-// filter when the reader checks its budget first.
-constexpr double kMaxLatticePoints = 2e6;
-
-// A TOML number as a double (an integer too, whatever its size), or nothing.
-std::optional<double> number_of(const toml::node* n) {
-  if (n && n->is_integer()) return static_cast<double>(n->as_integer()->get());
-  if (n && n->is_floating_point()) return n->as_floating_point()->get();
-  return std::nullopt;
-}
-
-bool scene_work_is_bounded(const std::string& text) {
-  toml::table t;
-  try {
-    t = toml::parse(text);
-  } catch (const toml::parse_error&) {
-    return true;  // refused before any work
-  }
-  const auto dp = number_of(t["domain"]["dp"].node());
-  const toml::array* lo = t["tank"]["lower"].as_array();
-  const toml::array* hi = t["tank"]["upper"].as_array();
-  if (!dp || !(*dp > 0) || !lo || !hi || lo->size() != hi->size()) return true;
-  double points = 1.0, reach = 0.0;
-  for (std::size_t d = 0; d < lo->size(); ++d) {
-    const auto a = number_of(lo->get(d)), b = number_of(hi->get(d));
-    if (!a || !b) return true;
-    points *= std::abs(*b - *a) / *dp + 2.0 * 20.0;  // wall_layers are at most 20
-    reach = std::max(
-        {reach, std::abs(*a) + 2.0 * std::abs(*b - *a), std::abs(*b) + 2.0 * std::abs(*b - *a)});
-  }
-  if (!(points <= kMaxLatticePoints)) return false;
-  bool bounded = true;
-  auto check = [&](const toml::node& n) {
-    if (auto v = number_of(&n); v && !(std::abs(*v) <= reach)) bounded = false;
-  };
-  if (const toml::array* bodies = t["bodies"].as_array())
-    for (const auto& b : *bodies)
-      if (const toml::table* body = b.as_table())
-        for (const auto& [key, value] : *body) {
-          static const std::vector<std::string_view> lengths = {
-              "radius",      "cylinder_height", "arm_radius", "breadth",       "length",
-              "side_height", "lower",           "upper",      "sphere_centre", "arm_hinge",
-              "keel",        "centre",          "end_a",      "end_b"};
-          if (std::find(lengths.begin(), lengths.end(), key.str()) == lengths.end()) continue;
-          if (const toml::array* a = value.as_array())
-            for (const auto& e : *a) check(e);
-          else
-            check(value);
-        }
-  return bounded;
-}
-
-// Messages of scene-reader findings that are reported and not fixed yet (each has an input in
-// tests/data/fuzz/pending/); an input that ends in one counts as "not read". Empty the list as
-// the fixes land.
-constexpr const char* kPendingSceneFindings[] = {
-    "direction must be non-zero",  // pending/prescribed_direction_overflow.toml
-};
-
 Outcome read_one(Kind kind, const std::string& text, const std::string& name,
                  const PlanFolder* plans) {
   Outcome o;
-  if (kind == Kind::scene && !scene_work_is_bounded(text)) {
-    o.skipped = true;
-    return o;
-  }
   Harness::begin(text);
   try {
     if (kind == Kind::scene) {
@@ -479,13 +408,6 @@ Outcome read_one(Kind kind, const std::string& text, const std::string& name,
     if (!o.failure.empty()) o.failure += ": " + o.refusal;
   } catch (const std::exception& e) {
     o.failure = std::string("an exception that is not an InputError: ") + e.what();
-    // found here and reported to the scene reader's owner, pending its fix
-    // (tests/data/fuzz/pending)
-    for (const char* pending : kPendingSceneFindings)
-      if (kind == Kind::scene && o.failure.find(pending) != std::string::npos) {
-        o.failure.clear();
-        o.skipped = true;
-      }
   } catch (...) {
     o.failure = "an exception that is not a std::exception";
   }
@@ -516,13 +438,12 @@ void fuzz(Kind kind) {
   Harness harness(kind);
   SplitMix64 rng(kSeed ^ static_cast<std::uint64_t>(kind));
   const std::size_t n = count_per_kind();
-  std::size_t accepted = 0, failures = 0, skipped = 0;
+  std::size_t accepted = 0, failures = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t f = i % files.size();
     const std::string input = make_input(originals[f], rng);
     const Outcome o = read_one(kind, input, files[f].string(), plans.get());
     accepted += o.accepted;
-    skipped += o.skipped;
     if (!o.failure.empty() && failures++ < 5) {
       const fs::path keep = fs::path(g_keep_path).replace_extension(std::to_string(i) + ".toml");
       std::ofstream(keep, std::ios::binary) << input;
@@ -538,11 +459,8 @@ void fuzz(Kind kind) {
                 (kind == Kind::scene && o.refusal.find("max_particles") != std::string::npos))
         << files[f] << ": " << o.refusal << o.failure;
   }
-  std::printf(
-      "fuzz %s: %zu inputs from %zu files, %zu accepted, %zu refused, %zu findings, %zu not read "
-      "(scene_work_is_bounded)\n",
-      kind_name(kind), n, files.size(), accepted, n - accepted - failures - skipped, failures,
-      skipped);
+  std::printf("fuzz %s: %zu inputs from %zu files, %zu accepted, %zu refused, %zu findings\n",
+              kind_name(kind), n, files.size(), accepted, n - accepted - failures, failures);
 }
 
 TEST(FuzzReaders, MutatedScenesAreAcceptedOrRefusedWithALocation) {
