@@ -240,8 +240,8 @@ struct OwnSums {
 };
 
 // Gathers the pairs (i, j) for the `count` neighbours j at `js` from `src` a batch at a time,
-// computes their terms and adds them to i and, when TwoSided, to j's sums (sums_at[j], minus the
-// force; sums[j - lo]). A pair in the skin adds zeros (a sum starting at +0 is unchanged by adding
+// computes their terms and adds them to i and, when TwoSided, to j's sums (sums[j - lo], minus the
+// force). A pair in the skin adds zeros (a sum starting at +0 is unchanged by adding
 // +-0), so only the wall flags test the support. The force is added to every particle: the
 // reduction keeps it only for fluid and body particles.
 template <bool TwoSided, int Dim, class Diffusion, class Visc>
@@ -252,6 +252,12 @@ __attribute__((always_inline)) inline void add_pairs(const PairTerms<Dim, Diffus
                                                      const double* vi, const std::uint32_t* list_js,
                                                      std::size_t count, const PairInput& src,
                                                      PairSums<Dim>* sums, std::size_t lo) {
+  // i's sums in locals while the pairs run (kept in registers; through `own` they were not:
+  // 7% slower on the 3D float, bench_float_3d.py)
+  double drho = own.drho, diff = own.diff, vmax = own.vmax;
+  double acc[Dim];
+  for (int d = 0; d < Dim; ++d) acc[d] = own.acc[d];
+  bool near_wall = own.near_wall;
   for (std::size_t k0 = 0; k0 < count; k0 += kPairBatch) {
     const std::size_t len = std::min(kPairBatch, count - k0);
     const std::uint32_t* js = list_js + k0;
@@ -273,8 +279,8 @@ __attribute__((always_inline)) inline void add_pairs(const PairTerms<Dim, Diffus
     for (std::size_t l = 0; l < len; ++l) {
       const std::size_t j = js[l];
       [[maybe_unused]] PairSums<Dim>* sj = TwoSided ? &sums[j - lo] : nullptr;
-      own.drho += batch.drho[l];
-      own.vmax = std::max(own.vmax, batch.visc_rate[l]);
+      drho += batch.drho[l];
+      vmax = std::max(vmax, batch.visc_rate[l]);
       if constexpr (TwoSided) {
         sj->drho += batch.drho[l];
         sj->vmax = std::max(sj->vmax, batch.visc_rate[l]);
@@ -282,27 +288,32 @@ __attribute__((always_inline)) inline void add_pairs(const PairTerms<Dim, Diffus
       if constexpr (Diffusion::enabled) {
         const bool fluid_j = src.kind[j] == kFluid;
         if (fluid_i && fluid_j) {
-          own.diff += batch.diff_i[l];
+          diff += batch.diff_i[l];
           if constexpr (TwoSided) sj->diff += batch.diff_j[l];
         } else if (batch.r2[l] < terms.support2) {
           if (fluid_i)
-            own.near_wall = true;
+            near_wall = true;
           else if constexpr (TwoSided)
             sj->near_wall = 1.0;     // j is the fluid one
           if (diffuse_boundaries) {  // only the boundary end takes its term
             if (!fluid_i)
-              own.diff += batch.diff_i[l];
+              diff += batch.diff_i[l];
             else if constexpr (TwoSided)
               sj->diff += batch.diff_j[l];
           }
         }
       }
       for (int d = 0; d < Dim; ++d) {
-        own.acc[d] += batch.f[d][l];
+        acc[d] += batch.f[d][l];
         if constexpr (TwoSided) sj->acc[d] -= batch.f[d][l];
       }
     }
   }
+  own.drho = drho;
+  own.diff = diff;
+  own.vmax = vmax;
+  for (int d = 0; d < Dim; ++d) own.acc[d] = acc[d];
+  own.near_wall = near_wall;
 }
 
 }  // namespace
