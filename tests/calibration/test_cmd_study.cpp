@@ -37,7 +37,10 @@ TEST(WecStudyAccuracy, RomFidelityLevelsAgainstASpotcheck) {
       << read(dir.file("log.txt"));
   const std::string md = read(dir.file("ACCURACY.md"));
   EXPECT_NE(md.find("| linear | 1 |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| +0.0% |"), std::string::npos) << md;  // linear at C_opt: its own power
+  // linear at C_opt: its own power, to the digits `wec optimise` printed (either sign of 0.0%)
+  EXPECT_TRUE(md.find("| +0.0% |") != std::string::npos ||
+              md.find("| -0.0% |") != std::string::npos)
+      << md;
   for (const char* level :
        {"| nonlinear-hydrostatics |", "radiation-memory |", "nonlinear-froude-krylov |"})
     EXPECT_NE(md.find(level), std::string::npos) << level << "\n" << md;
