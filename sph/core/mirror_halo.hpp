@@ -43,8 +43,6 @@ class MirrorHalo {
   // The images as the pair loop reads them (valid after refresh()).
   const PairHalo& pair_halo() const { return halo_; }
   std::size_t size() const { return source_.size(); }
-  const NeighbourList& list() const { return list_; }
-  double plane() const { return y0_; }
 
  private:
   double y0_ = 0.0;
