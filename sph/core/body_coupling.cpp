@@ -15,9 +15,12 @@ BodyLoad whole_body_load(const BodyLoad& half, const Eigen::Vector3d& about, dou
   return whole;
 }
 
-BodyCoupling::BodyCoupling(std::vector<Body> bodies, const Particles& p, double particle_mass,
-                           std::optional<double> symmetry_y)
-    : bodies_(std::move(bodies)), particle_mass_(particle_mass), symmetry_y_(symmetry_y) {
+BodyCoupling::BodyCoupling(std::vector<Body> bodies, const Particles& p,
+                           std::vector<double> particle_mass, std::optional<double> symmetry_y)
+    : bodies_(std::move(bodies)),
+      particle_mass_(std::move(particle_mass)),
+      symmetry_y_(symmetry_y) {
+  particle_mass_.resize(bodies_.size(), 0.0);  // a body without particles has no load
   const int dim = p.dim;
   loads_.assign(bodies_.size(), BodyLoad{});
   bool any_moves = false;
@@ -29,7 +32,8 @@ BodyCoupling::BodyCoupling(std::vector<Body> bodies, const Particles& p, double 
   // the reference configuration of the particles of bodies that move (ids equal indices here)
   if (any_moves) reference_position_ = p.position;
   for (auto& b : bodies_) {
-    BodyInfo info{b.name, dim, b.count, particle_mass_, Eigen::Vector3d::Zero()};
+    const std::size_t index = static_cast<std::size_t>(&b - bodies_.data());
+    BodyInfo info{b.name, dim, b.count, particle_mass_[index], Eigen::Vector3d::Zero()};
     for (std::size_t k = 0; k < b.count; ++k) {
       const std::size_t i = static_cast<std::size_t>(b.first_id) + k;
       info.centroid +=
@@ -64,7 +68,7 @@ void BodyCoupling::advance(Stage stage, double t, double dt, const double* accel
     about[b] = bodies_[b].motion->reference_point() + bodies_[b].motion->pose().translation;
   for (const std::uint32_t i : load_particles_) {
     const int b = p.body[i];
-    const Eigen::Vector3d f = particle_mass_ * to_world<Dim>(&acceleration[i * Dim]);
+    const Eigen::Vector3d f = particle_mass_[b] * to_world<Dim>(&acceleration[i * Dim]);
     loads_[b].force += f;
     loads_[b].moment += (to_world<Dim>(&p.position[i * Dim]) - about[b]).cross(f);
   }

@@ -36,7 +36,8 @@ class BodyCoupling {
  public:
   BodyCoupling() = default;
   // `p` in creation order (id = index), each body's particles in its id range; starts the motions.
-  BodyCoupling(std::vector<Body> bodies, const Particles& p, double particle_mass,
+  // particle_mass[b]: the mass of each of body b's particles (a body has one resolution level).
+  BodyCoupling(std::vector<Body> bodies, const Particles& p, std::vector<double> particle_mass,
                std::optional<double> symmetry_y);
 
   // Whether any body moves or needs its load (else advance() does nothing).
@@ -62,7 +63,7 @@ class BodyCoupling {
   std::vector<Eigen::Matrix3d> rotation_;
   std::vector<double> reference_position_;  // by id, dim per particle: body particles at t = 0
   std::vector<std::uint32_t> load_particles_;
-  double particle_mass_ = 0.0;
+  std::vector<double> particle_mass_;  // per body
   std::optional<double> symmetry_y_;
   bool active_ = false;
 };

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <vector>
 
 namespace wec::sph {
@@ -59,6 +60,33 @@ class CellList {
         }
     }
   }
+
+  // Calls fn(linear, begin, end, distance) for each cell within `reach` cells of `c` (distance:
+  // the largest of the per-axis cell offsets), in ascending linear order, so the sorted particles
+  // [begin, end) come in ascending order too. Points in cells `distance` apart are at least
+  // (distance - 1) cell sizes apart.
+  template <class Fn>
+  void for_each_cell_within(const Cell& c, int reach, Fn&& fn) const {
+    std::array<int, 3> lo{0, 0, 0}, hi{0, 0, 0};
+    for (int d = 0; d < Dim; ++d) {
+      lo[d] = std::max(c[d] - reach, 0);
+      hi[d] = std::min(c[d] + reach, count_[d] - 1);
+    }
+    for (int z = lo[2]; z <= hi[2]; ++z)
+      for (int y = lo[1]; y <= hi[1]; ++y)
+        for (int x = lo[0]; x <= hi[0]; ++x) {
+          int distance = std::max(std::abs(x - c[0]), std::abs(y - c[1]));
+          std::size_t k = static_cast<std::size_t>(y) * count_[0] + x;
+          if constexpr (Dim == 3) {
+            distance = std::max(distance, std::abs(z - c[2]));
+            k += static_cast<std::size_t>(z) * count_[1] * count_[0];
+          }
+          fn(k, static_cast<std::size_t>(begin_[k]), static_cast<std::size_t>(begin_[k + 1]),
+             distance);
+        }
+  }
+  // Sorted particles of the cell of linear index k: [cell_begin(k), cell_begin(k + 1)).
+  std::size_t cell_begin(std::size_t k) const { return begin_[k]; }
 
   std::size_t cell_count() const { return begin_.empty() ? 0 : begin_.size() - 1; }
   double cell_size() const { return 1.0 / inv_cell_; }

@@ -79,34 +79,40 @@ void MirrorHalo::build(const double* position, const int* kind, std::size_t n, d
   }
 }
 
-void MirrorHalo::refresh(const double* position, const double* velocity, const double* density,
-                         const double* pressure, const double* inv_density,
-                         const double* sound_speed, const int* kind) {
+void MirrorHalo::refresh(const PairInput& in) {
   const std::size_t m = source_.size();
+  const bool variable = in.particle_mass != nullptr;
   velocity_.resize(3 * m);
   density_.resize(m);
   pressure_.resize(m);
   inv_density_.resize(m);
   sound_.resize(m);
   kind_.resize(m);
+  mass_.resize(variable ? m : 0);
+  smoothing_.resize(variable ? m : 0);
   const std::ptrdiff_t sm = static_cast<std::ptrdiff_t>(m);
 #pragma omp parallel for schedule(static) if (sm > kParallelMin)
   for (std::ptrdiff_t k = 0; k < sm; ++k) {
     const std::size_t s = source_[k];
-    position_[3 * k] = position[3 * s];
-    position_[3 * k + 1] = 2.0 * y0_ - position[3 * s + 1];
-    position_[3 * k + 2] = position[3 * s + 2];
-    velocity_[3 * k] = velocity[3 * s];
-    velocity_[3 * k + 1] = -velocity[3 * s + 1];
-    velocity_[3 * k + 2] = velocity[3 * s + 2];
-    density_[k] = density[s];
-    pressure_[k] = pressure[s];
-    inv_density_[k] = inv_density[s];
-    sound_[k] = sound_speed[s];
-    kind_[k] = kind[s];
+    position_[3 * k] = in.position[3 * s];
+    position_[3 * k + 1] = 2.0 * y0_ - in.position[3 * s + 1];
+    position_[3 * k + 2] = in.position[3 * s + 2];
+    velocity_[3 * k] = in.velocity[3 * s];
+    velocity_[3 * k + 1] = -in.velocity[3 * s + 1];
+    velocity_[3 * k + 2] = in.velocity[3 * s + 2];
+    density_[k] = in.density[s];
+    pressure_[k] = in.pressure[s];
+    inv_density_[k] = in.inv_density[s];
+    sound_[k] = in.sound_speed[s];
+    kind_[k] = in.kind[s];
+    if (variable) {
+      mass_[k] = in.particle_mass[s];
+      smoothing_[k] = in.smoothing_length[s];
+    }
   }
   halo_.list = &list_;
   PairInput& f = halo_.fields;
+  f = in;
   f.n = m;
   f.position = position_.data();
   f.velocity = velocity_.data();
@@ -115,6 +121,8 @@ void MirrorHalo::refresh(const double* position, const double* velocity, const d
   f.inv_density = inv_density_.data();
   f.sound_speed = sound_.data();
   f.kind = kind_.data();
+  f.particle_mass = variable ? mass_.data() : nullptr;
+  f.smoothing_length = variable ? smoothing_.data() : nullptr;
 }
 
 }  // namespace wec::sph

@@ -35,10 +35,10 @@ class MirrorHalo {
   // `radius` of it (boundary-boundary pairs excluded, as in the neighbour list).
   void build(const double* position, const int* kind, std::size_t n, double radius);
 
-  // Before each evaluation: the images take their sources' current state.
-  void refresh(const double* position, const double* velocity, const double* density,
-               const double* pressure, const double* inv_density, const double* sound_speed,
-               const int* kind);
+  // Before each evaluation: the images take their sources' current state (`in`: the fields the
+  // pair loop reads, in slot order; with variable resolution their masses and smoothing lengths
+  // too). The images' PairInput copies the model constants of `in`.
+  void refresh(const PairInput& in);
 
   // The images as the pair loop reads them (valid after refresh()).
   const PairHalo& pair_halo() const { return halo_; }
@@ -49,6 +49,7 @@ class MirrorHalo {
   CellList<3> cells_;
   std::vector<std::uint32_t> source_;  // per image (in its sorted order), its source's slot
   std::vector<double> position_, velocity_, density_, pressure_, inv_density_, sound_;
+  std::vector<double> mass_, smoothing_;  // variable resolution only
   std::vector<int> kind_;
   NeighbourList list_;
   PairHalo halo_;

@@ -19,6 +19,7 @@ struct NeighbourList {
   // per-thread scratch kept between builds, so a step neither allocates nor zero-fills (fresh
   // pages every step serialised the threads on page faults)
   std::vector<std::vector<std::uint32_t>> thread_buffers;
+  std::vector<double> cell_smoothing_length;  // variable resolution: scratch, per cell
   std::size_t size() const { return begin.empty() ? 0 : begin.size() - 1; }
 };
 
@@ -32,5 +33,16 @@ template <int Dim>
 void build_neighbour_list(const CellList<Dim>& cells, const double* position, const int* kind,
                           const std::uint32_t* fluid_prefix, std::size_t n, double radius,
                           NeighbourList& list);
+
+// Variable resolution (sph/core/resolution.hpp): the same with the pairs closer than
+// h_i + h_j + skin, each pair's own support plus the skin. The cells must be at least
+// 2 min(h) + skin wide; a particle scans as many rings of cells as the largest h needs, but only
+// the cells whose own largest h could bring a neighbour that close, so a fine particle among
+// fine ones scans what the uniform list does. list.radius becomes 2 max(h) + skin.
+template <int Dim>
+void build_variable_neighbour_list(const CellList<Dim>& cells, const double* position,
+                                   const int* kind, const double* smoothing_length,
+                                   const std::uint32_t* fluid_prefix, std::size_t n, double skin,
+                                   NeighbourList& list);
 
 }  // namespace wec::sph

@@ -36,12 +36,13 @@ struct PairBlock {
 template <int Dim>
 using PairBlockFunction = void (*)(const PairBlock<Dim>&);
 
+// Variable: the fields carry each particle's mass and smoothing length (variable resolution).
 namespace baseline {
-template <int Dim, DensityDiffusion D, Viscosity V>
+template <int Dim, DensityDiffusion D, Viscosity V, bool Variable>
 void pair_block(const PairBlock<Dim>& block);
 }  // namespace baseline
 namespace avx2 {
-template <int Dim, DensityDiffusion D, Viscosity V>
+template <int Dim, DensityDiffusion D, Viscosity V, bool Variable>
 void pair_block(const PairBlock<Dim>& block);
 }  // namespace avx2
 

@@ -49,15 +49,21 @@ namespace {
 constexpr int kFluid = static_cast<int>(ParticleKind::fluid);
 constexpr int kBody = static_cast<int>(ParticleKind::body);
 
-template <int Dim, DensityDiffusion D, Viscosity V>
+template <int Dim, DensityDiffusion D, Viscosity V, bool Variable>
 void pair_loop(const NeighbourList& list, const PairInput& in, const PairModel& model,
                PairScratch& scratch, PairOutput& out, const PairHalo* halo) {
 #if defined(WECSPH_PAIR_LOOP_AVX2)
-  const PairBlockFunction<Dim> pair_block =
-      pair_loop_uses_avx2() ? &avx2::pair_block<Dim, D, V> : &baseline::pair_block<Dim, D, V>;
+  const PairBlockFunction<Dim> pair_block = pair_loop_uses_avx2()
+                                                ? &avx2::pair_block<Dim, D, V, Variable>
+                                                : &baseline::pair_block<Dim, D, V, Variable>;
 #else
-  const PairBlockFunction<Dim> pair_block = &baseline::pair_block<Dim, D, V>;
+  const PairBlockFunction<Dim> pair_block = &baseline::pair_block<Dim, D, V, Variable>;
 #endif
+  if (Variable != (in.particle_mass != nullptr) ||
+      (Variable && (!in.smoothing_length || (halo && !halo->fields.particle_mass))))
+    throw std::invalid_argument(
+        "pair loop: per-particle masses and smoothing lengths go with the variable-resolution "
+        "loop only");
   // As DualSPHysics: Molteni's term is dropped for a fluid particle with a wall neighbour.
   constexpr bool drop_near_walls = D == DensityDiffusion::molteni2009;
   const std::size_t n = in.n;
@@ -132,35 +138,40 @@ void pair_loop(const NeighbourList& list, const PairInput& in, const PairModel& 
   }
 }
 
-template <int Dim, DensityDiffusion D>
+template <int Dim, DensityDiffusion D, bool Variable>
 PairLoopFunction<Dim> select_viscosity(Viscosity v) {
   switch (v) {
     case Viscosity::none:
-      return &pair_loop<Dim, D, Viscosity::none>;
+      return &pair_loop<Dim, D, Viscosity::none, Variable>;
     case Viscosity::monaghan1992:
-      return &pair_loop<Dim, D, Viscosity::monaghan1992>;
+      return &pair_loop<Dim, D, Viscosity::monaghan1992, Variable>;
     case Viscosity::lo_shao2002:
-      return &pair_loop<Dim, D, Viscosity::lo_shao2002>;
+      return &pair_loop<Dim, D, Viscosity::lo_shao2002, Variable>;
   }
   throw std::invalid_argument("select_pair_loop: unknown viscosity model");
+}
+
+template <int Dim, bool Variable>
+PairLoopFunction<Dim> select_diffusion(const PairModel& model) {
+  switch (model.diffusion) {
+    case DensityDiffusion::none:
+      return select_viscosity<Dim, DensityDiffusion::none, Variable>(model.viscosity);
+    case DensityDiffusion::molteni2009:
+      return select_viscosity<Dim, DensityDiffusion::molteni2009, Variable>(model.viscosity);
+    case DensityDiffusion::fourtakas2019:
+      return select_viscosity<Dim, DensityDiffusion::fourtakas2019, Variable>(model.viscosity);
+  }
+  throw std::invalid_argument("select_pair_loop: unknown density diffusion model");
 }
 
 }  // namespace
 
 template <int Dim>
-PairLoopFunction<Dim> select_pair_loop(const PairModel& model) {
-  switch (model.diffusion) {
-    case DensityDiffusion::none:
-      return select_viscosity<Dim, DensityDiffusion::none>(model.viscosity);
-    case DensityDiffusion::molteni2009:
-      return select_viscosity<Dim, DensityDiffusion::molteni2009>(model.viscosity);
-    case DensityDiffusion::fourtakas2019:
-      return select_viscosity<Dim, DensityDiffusion::fourtakas2019>(model.viscosity);
-  }
-  throw std::invalid_argument("select_pair_loop: unknown density diffusion model");
+PairLoopFunction<Dim> select_pair_loop(const PairModel& model, bool variable) {
+  return variable ? select_diffusion<Dim, true>(model) : select_diffusion<Dim, false>(model);
 }
 
-template PairLoopFunction<2> select_pair_loop<2>(const PairModel&);
-template PairLoopFunction<3> select_pair_loop<3>(const PairModel&);
+template PairLoopFunction<2> select_pair_loop<2>(const PairModel&, bool);
+template PairLoopFunction<3> select_pair_loop<3>(const PairModel&, bool);
 
 }  // namespace wec::sph

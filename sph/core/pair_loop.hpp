@@ -26,8 +26,12 @@ struct PairInput {
   const double* inv_density = nullptr;  // 1 / density, so the pair terms need no division by rho
   const double* sound_speed = nullptr;
   const int* kind = nullptr;  // ParticleKind
-  double mass = 0.0;          // every particle has the same mass
-  double h = 0.0;
+  // variable resolution (sph/core/resolution.hpp): each particle's mass and smoothing length;
+  // null in a uniform scene, whose particles all have `mass` and `h`
+  const double* particle_mass = nullptr;
+  const double* smoothing_length = nullptr;
+  double mass = 0.0;  // uniform: of every particle
+  double h = 0.0;     // uniform: of every particle; variable: of level 0 (the largest)
   double c0 = 0.0;
   double rho0 = 0.0;
   double eos_b = 0.0;               // Tait B
@@ -70,8 +74,9 @@ using PairLoopFunction = void (*)(const NeighbourList&, const PairInput&, const 
 // tests and benchmarks.
 bool pair_loop_uses_avx2();
 
-// The compiled pair loop for this model combination (chosen once, when a simulation is built).
+// The compiled pair loop for this model combination (chosen once, when a simulation is built);
+// `variable`: for PairInput with per-particle masses and smoothing lengths.
 template <int Dim>
-PairLoopFunction<Dim> select_pair_loop(const PairModel& model);
+PairLoopFunction<Dim> select_pair_loop(const PairModel& model, bool variable = false);
 
 }  // namespace wec::sph

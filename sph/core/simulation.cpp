@@ -66,7 +66,6 @@ Simulation::Simulation(SolverSettings settings, Particles particles, std::vector
                        std::vector<double> ghost_offset)
     : settings_(std::move(settings)),
       p_(std::move(particles)),
-      coupling_(std::move(bodies), p_, settings_.mass(), settings_.symmetry_y),
       effects_(std::move(effects)),
       ghost_offset_(std::move(ghost_offset)) {
   const int dim = settings_.dim;
@@ -74,6 +73,8 @@ Simulation::Simulation(SolverSettings settings, Particles particles, std::vector
   if (p_.dim != dim) throw std::invalid_argument("Simulation: particles have the wrong dim");
   if (!(settings_.h > 0.0) || !(settings_.dp > 0.0) || !(settings_.eos.c0 > 0.0))
     throw std::invalid_argument("Simulation: h, dp and c0 must be positive");
+  check_resolution();
+  coupling_ = BodyCoupling(std::move(bodies), p_, body_particle_masses(p_), settings_.symmetry_y);
   for (std::size_t i = 0; i < p_.size(); ++i)
     if (p_.is_fluid(i)) ++fluid_count_;
   if (mdbc() && ghost_offset_.size() != 3 * p_.size())
@@ -94,22 +95,77 @@ Simulation::Simulation(SolverSettings settings, Particles particles, std::vector
             i, p_.position[i * 3 + 1], *settings_.symmetry_y));
   }
 
-  // the cell grid: cells of the neighbour-list radius (kernel support 2h plus the skin)
-  const double cell = 2.0 * settings_.h + skin();
+  // the cell grid: cells of the neighbour-list radius (kernel support 2h plus the skin; variable
+  // resolution: of the finest level, the coarser ones scanning more rings of cells)
+  const double cell = 2.0 * settings_.resolution().finest_smoothing_length() + skin();
+  // the images' grid: of the largest radius
+  const double image_cell = list_radius();
   if (dim == 2) {
     cells2_ = CellList<2>(head<2>(settings_.grid_lower), head<2>(settings_.grid_upper), cell);
-    loop2_ = select_pair_loop<2>(settings_.model);
+    loop2_ = select_pair_loop<2>(settings_.model, variable());
   } else {
     cells3_ = CellList<3>(head<3>(settings_.grid_lower), head<3>(settings_.grid_upper), cell);
-    loop3_ = select_pair_loop<3>(settings_.model);
+    loop3_ = select_pair_loop<3>(settings_.model, variable());
     if (settings_.symmetry_y) {
       // the images' grid: the band of two cells either side of the plane
       auto lower = settings_.grid_lower, upper = settings_.grid_upper;
-      lower[1] = *settings_.symmetry_y - 2.0 * cell;
-      upper[1] = *settings_.symmetry_y + 2.0 * cell;
-      halo_ = MirrorHalo(*settings_.symmetry_y, lower, upper, cell);
+      lower[1] = *settings_.symmetry_y - 2.0 * image_cell;
+      upper[1] = *settings_.symmetry_y + 2.0 * image_cell;
+      halo_ = MirrorHalo(*settings_.symmetry_y, lower, upper, image_cell);
     }
   }
+}
+
+void Simulation::check_resolution() {
+  const Resolution res = settings_.resolution();
+  if (settings_.levels < 1 || settings_.levels > kMaxResolutionLevels)
+    throw std::invalid_argument(fmt::format("Simulation: {} resolution levels (1 to {} allowed)",
+                                            settings_.levels, kMaxResolutionLevels));
+  if (p_.level.size() != p_.size() || p_.smoothing_length.size() != p_.size())
+    throw std::invalid_argument(
+        "Simulation: every particle needs a resolution level and a smoothing length");
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    const int l = p_.level[i];
+    if (l < 0 || l >= settings_.levels)
+      throw std::invalid_argument(
+          fmt::format("Simulation: particle {} has resolution level {}, outside 0..{}", i, l,
+                      settings_.levels - 1));
+    double& h = p_.smoothing_length[i];
+    if (!variable() || !(h > 0.0)) h = res.smoothing_length(l);
+    // graded: between its level's h and the next coarser level's
+    if (!(h >= res.smoothing_length(l)) || !(h <= res.smoothing_length(std::max(l - 1, 0))))
+      throw std::invalid_argument(fmt::format(
+          "Simulation: particle {} of level {} has smoothing length {} m, outside its level's "
+          "{} to {} m",
+          i, l, h, res.smoothing_length(l), res.smoothing_length(std::max(l - 1, 0))));
+  }
+  if (variable() && mdbc())
+    throw std::invalid_argument(
+        "Simulation: variable resolution works with DBC boundaries only (the mDBC ghost-node "
+        "extrapolation assumes one particle spacing)");
+  // by id (creation order), for a restore
+  if (variable()) smoothing_by_id_ = p_.smoothing_length;
+  if (variable()) level_by_id_ = p_.level;
+}
+
+std::vector<double> Simulation::body_particle_masses(const Particles& p) const {
+  // a body is made at one level (the scene builder's zones): its particles share one mass
+  const Resolution res = settings_.resolution();
+  std::vector<double> mass;
+  std::vector<int> level;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.body[i] < 0) continue;
+    const std::size_t b = static_cast<std::size_t>(p.body[i]);
+    if (level.size() <= b) level.resize(b + 1, -1);
+    if (level[b] >= 0 && level[b] != p.level[i])
+      throw std::invalid_argument(fmt::format(
+          "Simulation: body {} has particles of resolution levels {} and {}: a body is made at "
+          "one spacing",
+          b, level[b], p.level[i]));
+    level[b] = p.level[i];
+  }
+  for (int l : level) mass.push_back(res.mass(std::max(l, 0)));
+  return mass;
 }
 
 Simulation::~Simulation() = default;
@@ -144,6 +200,14 @@ void Simulation::sort_by_cell(bool with_saved_state) {
   permute(p_.kind, order_, 1, scratch_int_);
   permute(p_.body, order_, 1, scratch_int_);
   permute(p_.id, order_, 1, scratch_int64_);
+  permute(p_.level, order_, 1, scratch_int_);
+  permute(p_.smoothing_length, order_, 1, scratch_real_);
+  if (variable()) {
+    // each particle's mass, in slot order, for the pair loop
+    const auto m = settings_.resolution().masses();
+    particle_mass_.resize(p_.size());
+    for (std::size_t k = 0; k < p_.size(); ++k) particle_mass_[k] = m[p_.level[k]];
+  }
   if (with_saved_state) {
     permute(position_n_, order_, Dim, scratch_real_);
     permute(velocity_n_, order_, Dim, scratch_real_);
@@ -159,11 +223,15 @@ void Simulation::sort_by_cell(bool with_saved_state) {
     fluid_prefix_[k + 1] = p_.kind[k] == static_cast<int>(ParticleKind::fluid);
   inclusive_scan_offsets(fluid_prefix_);
   coupling_.index(p_);
-  build_neighbour_list<Dim>(cells, p_.position.data(), p_.kind.data(), fluid_prefix_.data(), n,
-                            2.0 * settings_.h + skin(), neighbours_);
+  if (variable())
+    build_variable_neighbour_list<Dim>(cells, p_.position.data(), p_.kind.data(),
+                                       p_.smoothing_length.data(), fluid_prefix_.data(), n, skin(),
+                                       neighbours_);
+  else
+    build_neighbour_list<Dim>(cells, p_.position.data(), p_.kind.data(), fluid_prefix_.data(), n,
+                              list_radius(), neighbours_);
   if constexpr (Dim == 3)
-    if (settings_.symmetry_y)
-      halo_.build(p_.position.data(), p_.kind.data(), n, 2.0 * settings_.h + skin());
+    if (settings_.symmetry_y) halo_.build(p_.position.data(), p_.kind.data(), n, list_radius());
   parallel_copy(p_.position, list_position_);
   if (mdbc()) {
     place_ghosts<Dim>();
@@ -254,6 +322,10 @@ void Simulation::compute_rates() {
   in.inv_density = inv_density_.data();
   in.sound_speed = sound_.data();
   in.kind = p_.kind.data();
+  if (variable()) {
+    in.particle_mass = particle_mass_.data();
+    in.smoothing_length = p_.smoothing_length.data();
+  }
   in.mass = settings_.mass();
   in.h = settings_.h;
   in.c0 = eos.c0;
@@ -264,8 +336,7 @@ void Simulation::compute_rates() {
   PairOutput out{density_rate_.data(), acceleration_.data(), viscous_rate_.data()};
   const PairHalo* halo = nullptr;
   if (settings_.symmetry_y) {
-    halo_.refresh(in.position, in.velocity, in.density, in.pressure, in.inv_density, in.sound_speed,
-                  in.kind);
+    halo_.refresh(in);
     halo = &halo_.pair_halo();
   }
   if constexpr (Dim == 2)
@@ -299,6 +370,7 @@ double Simulation::time_step() const {
     a2max = std::max(a2max, a2);
     v2max = std::max(v2max, v2);
   }
+  if (variable()) return variable_time_step<Dim>();
   const double h = settings_.h;
   const double amax = std::sqrt(a2max);
   const double dt_force =
@@ -307,6 +379,40 @@ double Simulation::time_step() const {
   const double dt_cv = h / (cs + visc);
   const double dt = settings_.cfl * std::min(dt_force, dt_cv);
   return std::max(dt, settings_.dt_floor_factor * h / settings_.eos.c0);
+}
+
+template <int Dim>
+double Simulation::variable_time_step() const {
+  // the same criteria with each particle's own h: min_i sqrt(h_i/|a_i|) and
+  // min_i h_i/(max(c0, 10|v|max) + visc_i)
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p_.size());
+  const auto& g = settings_.gravity;
+  double v2max = 0.0;
+#pragma omp parallel for schedule(static) if (n > kParallelMin) reduction(max : v2max)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    if (p_.kind[i] != static_cast<int>(ParticleKind::fluid)) continue;
+    double v2 = 0.0;
+    for (int d = 0; d < Dim; ++d) v2 += p_.velocity[i * Dim + d] * p_.velocity[i * Dim + d];
+    v2max = std::max(v2max, v2);
+  }
+  const double cs = std::max(settings_.eos.c0, 10.0 * std::sqrt(v2max));
+  double dt_force2 = std::numeric_limits<double>::infinity();  // min h/|a|
+  double dt_cv = std::numeric_limits<double>::infinity();
+#pragma omp parallel for schedule(static) if (n > kParallelMin) reduction(min : dt_force2, dt_cv)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const double h = p_.smoothing_length[i];
+    dt_cv = std::min(dt_cv, h / (cs + viscous_rate_[i]));
+    if (p_.kind[i] != static_cast<int>(ParticleKind::fluid)) continue;
+    double a2 = 0.0;
+    for (int d = 0; d < Dim; ++d) {
+      const double a = acceleration_[i * Dim + d] + g[d];
+      a2 += a * a;
+    }
+    if (a2 > 0.0) dt_force2 = std::min(dt_force2, h / std::sqrt(a2));
+  }
+  const double dt = settings_.cfl * std::min(std::sqrt(dt_force2), dt_cv);
+  const double h_min = settings_.resolution().finest_smoothing_length();
+  return std::max(dt, settings_.dt_floor_factor * h_min / settings_.eos.c0);
 }
 
 template <int Dim>
@@ -442,6 +548,13 @@ void Simulation::restore(const SimulationState& s) {
     p_.kind[i] = static_cast<int>(kind[i]);
     p_.body[i] = static_cast<int>(body[i]);
     p_.id[i] = static_cast<std::int64_t>(id[i]);
+    if (id[i] < 0 || static_cast<std::size_t>(id[i]) >= n)
+      throw SimulationError("checkpoint has a particle id outside the scene's");
+    // a particle keeps the level and h it was made with (by id)
+    if (variable()) {
+      p_.level[i] = level_by_id_[id[i]];
+      p_.smoothing_length[i] = smoothing_by_id_[id[i]];
+    }
   }
   last_dt_ = reals("last_dt").at(0);
   list_position_.clear();

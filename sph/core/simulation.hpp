@@ -19,6 +19,7 @@
 #include "sph/core/pair_loop.hpp"
 #include "sph/core/particle_effect.hpp"
 #include "sph/core/particles.hpp"
+#include "sph/core/resolution.hpp"
 #include "sph/core/tait_eos.hpp"
 
 namespace wec::sph {
@@ -48,7 +49,11 @@ struct SolverSettings {
   // 3D: a symmetry plane y = *symmetry_y (sph/core/mirror_halo.hpp); the particles are the half
   // y > *symmetry_y, and body loads are those of the whole symmetric body
   std::optional<double> symmetry_y;
-  double mass() const;  // rho0 dp^dim, the same for every particle
+  // resolution levels (sph/core/resolution.hpp): 1 = every particle at dp (the uniform pair
+  // loop); more = particles of level L have spacing dp / 2^L (the variable-resolution loop)
+  int levels = 1;
+  Resolution resolution() const { return {dim, dp, h, eos.rho0, levels}; }
+  double mass() const;  // rho0 dp^dim: of a particle of level 0
 };
 
 // Wall time a simulation has spent in each part of its steps (s), for the run summary and the
@@ -116,6 +121,13 @@ class Simulation {
   template <int Dim>
   double time_step() const;
   template <int Dim>
+  double variable_time_step() const;
+  // the particle mass of each body (by index): its particles' level's
+  std::vector<double> body_particle_masses(const Particles& p) const;
+  // checks the particles' levels and smoothing lengths, filling in the default ones
+  void check_resolution();
+  bool variable() const { return settings_.levels > 1; }
+  template <int Dim>
   void place_ghosts();
   bool mdbc() const { return settings_.boundary == BoundaryCondition::mdbc; }
 
@@ -128,8 +140,11 @@ class Simulation {
   long long step_ = 0;
   StepTimes times_;
 
-  // Skin of the neighbour list: two particles can approach by 2 max|x - x_n| within a step.
-  double skin() const { return 0.1 * settings_.h; }
+  // Skin of the neighbour list: two particles can approach by 2 max|x - x_n| within a step
+  // (of the finest level's h: the list is rebuilt before a fine pair can cross it).
+  double skin() const { return 0.1 * settings_.resolution().finest_smoothing_length(); }
+  // the largest pair distance the list holds: the largest support 2h plus the skin
+  double list_radius() const { return 2.0 * settings_.h + skin(); }
 
   CellList<2> cells2_;
   CellList<3> cells3_;
@@ -151,6 +166,9 @@ class Simulation {
   // work arrays (cell-sorted like p_)
   std::vector<double> pressure_, sound_, inv_density_, density_rate_, acceleration_, viscous_rate_;
   std::vector<double> position_n_, velocity_n_, density_n_;  // state at t_n during a step
+  std::vector<double> particle_mass_;                        // variable resolution only
+  std::vector<int> level_by_id_;                             // variable resolution only
+  std::vector<double> smoothing_by_id_;                      // variable resolution only
   std::vector<std::uint32_t> fluid_prefix_;
   std::vector<std::size_t> order_;
   std::vector<double> scratch_real_;

@@ -29,6 +29,19 @@ struct WendlandC2 {
     const double a2 = a * a;
     return norm * a2 * a2 * (2.0 * q + 1.0);
   }
+  // a_D h^Dim, the normalisation without its smoothing length
+  static constexpr double kNormCoefficient =
+      Dim == 2 ? 7.0 / (4.0 * std::numbers::pi) : 21.0 / (16.0 * std::numbers::pi);
+
+  // grad_factor(r) of the kernel of smoothing length 1 / inv_h, for r < 2 / inv_h (no test, so
+  // that a loop of these vectorises): the variable-resolution pair loop's kernel of h_ij.
+  static double grad_factor_of(double r, double inv_h) {
+    const double a = 1.0 - 0.5 * r * inv_h;
+    const double inv_h2 = inv_h * inv_h;
+    const double inv_h_dim2 = Dim == 2 ? inv_h2 * inv_h2 : inv_h2 * inv_h2 * inv_h;
+    return -5.0 * kNormCoefficient * inv_h_dim2 * a * a * a;
+  }
+
   // (dW/dr) / r, so that grad_i W_ij = r_ij * grad_factor(|r_ij|); never positive.
   double grad_factor(double r) const {
     const double q = r * inv_h;

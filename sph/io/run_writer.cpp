@@ -207,7 +207,8 @@ RunWriter RunWriter::resume(const std::string& dir, double checkpoint_time) {
       continue;
     }
     const std::vector<hsize_t> dims = h5::shape(group, "density", s->h5_path);
-    s->snapshots.push_back({"/snapshots/" + name, t, static_cast<std::size_t>(dims.at(0)), s->dim});
+    s->snapshots.push_back({"/snapshots/" + name, t, static_cast<std::size_t>(dims.at(0)), s->dim,
+                            h5::exists(group, "spacing")});
     s->next_snapshot = std::max<std::size_t>(s->next_snapshot, std::stoul(name) + 1);
   }
   std::sort(s->snapshots.begin(), s->snapshots.end(),
@@ -249,9 +250,10 @@ void RunWriter::write_snapshot(const SnapshotView& v) {
     h5::write_array(group, "density", v.density, v.n);
     h5::write_array(group, "pressure", v.pressure, v.n);
     h5::write_array(group, "kind", v.kind, v.n);
+    if (v.spacing) h5::write_array(group, "spacing", v.spacing, v.n);
   }
   ++s.next_snapshot;
-  s.snapshots.push_back({"/snapshots/" + name, v.time, v.n, v.dim});
+  s.snapshots.push_back({"/snapshots/" + name, v.time, v.n, v.dim, v.spacing != nullptr});
   flush();
   s.write_xmf();
 }

@@ -40,6 +40,7 @@ struct SnapshotView {
   const double* density = nullptr;   // n
   const double* pressure = nullptr;  // n
   const int* kind = nullptr;         // n (0 fluid, 1 boundary, ...)
+  const double* spacing = nullptr;   // n, each particle's spacing dp (m); optional
 };
 
 class RunWriter {

@@ -68,6 +68,11 @@ std::string xdmf_text(const std::string& h5_file_name, const std::vector<XdmfSna
         "      <Attribute Name=\"kind\" AttributeType=\"Scalar\" Center=\"Node\">\n"
         "        {}\n      </Attribute>\n",
         hdf_item(scalar_dims, "Int", 4, ref + "/kind"));
+    if (s.spacing)
+      out += fmt::format(
+          "      <Attribute Name=\"spacing\" AttributeType=\"Scalar\" Center=\"Node\">\n"
+          "        {}\n      </Attribute>\n",
+          hdf_item(scalar_dims, "Float", 8, ref + "/spacing"));
     out += "    </Grid>\n";
   }
   out += "    </Grid>\n  </Domain>\n</Xdmf>\n";

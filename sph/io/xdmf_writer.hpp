@@ -13,6 +13,7 @@ struct XdmfSnapshot {
   double time = 0;
   std::size_t n = 0;
   int dim = 2;
+  bool spacing = false;  // the snapshot has each particle's spacing (dataset `spacing`)
 };
 
 std::string xdmf_text(const std::string& h5_file_name, const std::vector<XdmfSnapshot>& snapshots);

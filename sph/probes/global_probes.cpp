@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <limits>
 
+#include <fmt/format.h>
+
 namespace wec::sph {
 
 void FrontProbe::measure(const Simulation& sim, std::vector<double>& values) const {
@@ -25,13 +27,14 @@ void EnergyProbe::measure(const Simulation& sim, std::vector<double>& values) co
   const auto& p = sim.particles();
   const auto& g = sim.settings().gravity;
   const int dim = p.dim;
-  const double m = sim.settings().mass();
+  const auto mass = sim.settings().resolution().masses();
   double kinetic = 0.0, potential = 0.0;
   // sum in id order, so that a re-sort cannot change the last bits
   std::vector<std::size_t> by_id(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) by_id[p.id[i]] = i;
   for (std::size_t i : by_id) {
     if (!p.is_fluid(i)) continue;
+    const double m = mass[p.level[i]];
     for (int d = 0; d < dim; ++d) {
       const double v = p.velocity[i * dim + d];
       kinetic += 0.5 * m * v * v;
@@ -42,6 +45,44 @@ void EnergyProbe::measure(const Simulation& sim, std::vector<double>& values) co
   const double whole = sim.settings().symmetry_y ? 2.0 : 1.0;
   values.push_back(whole * kinetic);
   values.push_back(whole * potential);
+}
+
+std::vector<ProbeChannel> MassProbe::channels() const {
+  std::vector<ProbeChannel> ch{{prefix_ + "fluid_mass", "kg"}};
+  for (int l = 1; l < levels_; ++l)
+    ch.push_back({fmt::format("{}level{}_outside_zones", prefix_, l), "1"});
+  return ch;
+}
+
+void MassProbe::measure(const Simulation& sim, std::vector<double>& values) const {
+  const auto& p = sim.particles();
+  const int dim = p.dim;
+  const auto mass = sim.settings().resolution().masses();
+  std::vector<std::size_t> by_id(p.size());  // id order: independent of the cell sort
+  for (std::size_t i = 0; i < p.size(); ++i) by_id[p.id[i]] = i;
+  double total = 0.0;
+  std::vector<double> count(levels_, 0.0), outside(levels_, 0.0);
+  for (std::size_t i : by_id) {
+    if (!p.is_fluid(i)) continue;
+    const int l = p.level[i];
+    total += mass[l];
+    if (l == 0 || l >= levels_) continue;
+    count[l] += 1.0;
+    const double* x = &p.position[i * dim];
+    // (within one coarser spacing of its zone: the settling of the lattice is not a drift)
+    const double margin = sim.settings().resolution().spacing(l - 1);
+    bool in_zone = false;
+    for (ResolutionZone z : zones_) {
+      for (int d = 0; d < dim; ++d) {
+        z.lower[d] -= margin;
+        z.upper[d] += margin;
+      }
+      in_zone = in_zone || (z.level == l && z.contains(dim, x));
+    }
+    if (!in_zone) outside[l] += 1.0;
+  }
+  values.push_back((sim.settings().symmetry_y ? 2.0 : 1.0) * total);
+  for (int l = 1; l < levels_; ++l) values.push_back(count[l] > 0.0 ? outside[l] / count[l] : 0.0);
 }
 
 std::vector<ProbeChannel> DensityRangeProbe::channels() const {

@@ -1,5 +1,8 @@
 #pragma once
 // Probes that reduce over all fluid particles (ordered, serial sums).
+#include <vector>
+
+#include "sph/core/resolution.hpp"
 #include "sph/probes/probe.hpp"
 
 namespace wec::sph {
@@ -26,6 +29,23 @@ class EnergyProbe final : public Probe {
 
  private:
   std::string prefix_;  // "" -> kinetic_energy, potential_energy
+};
+
+// The fluid's total mass (of the whole domain with a symmetry plane), and for each level L >= 1
+// of variable resolution the share of its fluid particles farther than one level-(L-1) spacing
+// outside every zone of level L: how far the Lagrangian zones have drifted
+// (sph/core/resolution.hpp).
+class MassProbe final : public Probe {
+ public:
+  MassProbe(std::string prefix, std::vector<ResolutionZone> zones, int levels)
+      : prefix_(std::move(prefix)), zones_(std::move(zones)), levels_(levels) {}
+  std::vector<ProbeChannel> channels() const override;
+  void measure(const Simulation& sim, std::vector<double>& values) const override;
+
+ private:
+  std::string prefix_;
+  std::vector<ResolutionZone> zones_;
+  int levels_;
 };
 
 // Minimum and maximum fluid density.

@@ -22,9 +22,14 @@ void SurfaceElevationProbe::measure(const Simulation& sim, std::vector<double>& 
   const auto& s = sim.settings();
   const auto& p = sim.particles();
   const int dim = s.dim;
-  const double h = s.h, support = 2.0 * h, m = s.mass();
-  // fluid particles near the vertical line: horizontal offset and height
+  // (variable resolution: each particle with its own mass and h; the base level's are the largest)
+  const Resolution res = s.resolution();
+  const auto mass = res.masses();
+  const double support = 2.0 * s.h;
+  // fluid particles near the vertical line: horizontal offset, height and level
   std::vector<double> off2, z;
+  std::vector<int> level_of;
+  std::vector<double> h_of;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (!p.is_fluid(i)) continue;
     double d2 = 0.0;
@@ -35,6 +40,8 @@ void SurfaceElevationProbe::measure(const Simulation& sim, std::vector<double>& 
     if (d2 < support * support) {
       off2.push_back(d2);
       z.push_back(p.position[i * dim + dim - 1]);
+      level_of.push_back(p.level[i]);
+      h_of.push_back(p.smoothing_length[i]);
     }
     // with a symmetry plane, the particle's mirror image counts as well (3D only)
     if (s.symmetry_y) {
@@ -44,16 +51,19 @@ void SurfaceElevationProbe::measure(const Simulation& sim, std::vector<double>& 
       if (m2 < support * support) {
         off2.push_back(m2);
         z.push_back(p.position[i * dim + dim - 1]);
+        level_of.push_back(p.level[i]);
+        h_of.push_back(p.smoothing_length[i]);
       }
     }
   }
   // sample the mass sum from the top down; the first sample at or above half rho0 is the surface
   const double half = 0.5 * s.eos.rho0;
-  const double dz = 0.1 * s.dp;
+  const double dz = 0.1 * res.spacing(res.levels - 1);
   auto mass_at = [&](double zs) {
     double sum = 0.0;
     for (std::size_t k = 0; k < z.size(); ++k)
-      sum += m * kernel_value(dim, h, std::sqrt(off2[k] + (z[k] - zs) * (z[k] - zs)));
+      sum += mass[level_of[k]] *
+             kernel_value(dim, h_of[k], std::sqrt(off2[k] + (z[k] - zs) * (z[k] - zs)));
     return sum;
   };
   double z_max = z_bottom_;
@@ -92,8 +102,9 @@ void PressureProbe::measure(const Simulation& sim, std::vector<double>& values) 
         if (image == 1 && d == 1) x = 2.0 * *s.symmetry_y - x;
         r2 += (x - x_[d]) * (x - x_[d]);
       }
-      if (r2 >= 4.0 * s.h * s.h) continue;
-      const double w = kernel_value(dim, s.h, std::sqrt(r2)) / p.density[i];
+      const double h = p.smoothing_length[i];
+      if (r2 >= 4.0 * h * h) continue;
+      const double w = kernel_value(dim, h, std::sqrt(r2)) / p.density[i];
       const double pw = s.eos.pressure(p.density[i]) * w;
       num += pw;
       den += w;

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "sph/bodies/body_probe.hpp"
+#include "sph/core/resolution.hpp"
 #include "sph/geometry/ghost_node.hpp"
 #include "sph/probes/global_probes.hpp"
 #include "sph/probes/point_probes.hpp"
@@ -187,6 +188,68 @@ Scene build_scene(input::Dictionary& dictionary) {
   const long long layers = tank.integer(
       "wall_layers", static_cast<long long>(std::ceil(2.0 * h / dp - 1e-9)), Range::closed(1, 20));
 
+  // ---- resolution zones (sph/core/resolution.hpp) ----
+  std::vector<ResolutionZone> zones;
+  int levels = 1;
+  double transition = 0.0;  // m per coarser h: the width over which h is graded
+  if (auto res = root.section_if("resolution")) {
+    transition = res->number("transition", 3.0, Range::non_negative());
+    const auto zone_sections = res->sections("zones");
+    if (zone_sections.empty())
+      res->fail("zones", "[resolution] needs at least one [[resolution.zones]]");
+    if (boundary == "mdbc")
+      domain.fail("boundary",
+                  "variable resolution works with boundary = 'dbc' only (the mDBC ghost-node "
+                  "extrapolation assumes one particle spacing)");
+    for (const Section& z : zone_sections) {
+      ResolutionZone zone;
+      const auto lo = z.numbers("lower", udim);
+      const auto hi = z.numbers("upper", udim);
+      for (std::size_t d = 0; d < udim; ++d)
+        if (!(hi[d] > lo[d])) z.fail("upper", "must be above 'lower' in every coordinate");
+      zone.lower = vec3(lo);
+      zone.upper = vec3(hi);
+      const double zone_dp = z.number("dp", Range::positive());
+      const double ratio = std::log2(dp / zone_dp);
+      zone.level = static_cast<int>(std::lround(ratio));
+      if (std::abs(ratio - zone.level) > 1e-9 || zone.level < 1)
+        z.fail("dp", fmt::format("must be domain.dp = {} m halved one or more times (dp / 2, "
+                                 "dp / 4, ...), not {} m",
+                                 dp, zone_dp));
+      if (zone.level >= kMaxResolutionLevels)
+        z.fail("dp", fmt::format("is {} halvings of domain.dp; at most {} are allowed", zone.level,
+                                 kMaxResolutionLevels - 1));
+      zones.push_back(zone);
+    }
+    // ratio 2 between neighbouring levels: a zone of level L > 1 lies inside one of level L - 1
+    for (std::size_t k = 0; k < zones.size(); ++k) {
+      levels = std::max(levels, zones[k].level + 1);
+      if (zones[k].level == 1) continue;
+      bool nested = false;
+      for (const auto& outer : zones)
+        if (outer.level == zones[k].level - 1) {
+          bool inside = true;
+          for (int d = 0; d < dim; ++d)
+            inside = inside && zones[k].lower[d] >= outer.lower[d] &&
+                     zones[k].upper[d] <= outer.upper[d];
+          nested = nested || inside;
+        }
+      if (!nested)
+        zone_sections[k].fail(
+            "dp", fmt::format("a zone of dp {} m must lie inside a zone of dp {} m (the spacing "
+                              "halves from one level to the next)",
+                              dp * std::ldexp(1.0, -zones[k].level),
+                              dp * std::ldexp(1.0, 1 - zones[k].level)));
+    }
+  }
+  const Resolution resolution{dim, dp, h, 0.0, levels};
+  auto smoothing_at = [&](const double* x, int level) {
+    return level == 0
+               ? h
+               : graded_smoothing_length(zones, resolution, level, x, vec3(tank_lo), vec3(tank_hi),
+                                         transition * resolution.smoothing_length(level - 1));
+  };
+
   // ---- fluid ----
   Section fluid = root.section("fluid");
   const double rho0 = fluid.number("density", 1000.0, Range::positive());
@@ -260,6 +323,7 @@ Scene build_scene(input::Dictionary& dictionary) {
     std::string name;
     BodyParticles particles;
     std::unique_ptr<BodyMotion> motion;
+    int level = 0;  // resolution level its particles are made at
   };
   std::vector<PendingBody> pending;
   for (const Section& b : root.sections("bodies")) {
@@ -269,8 +333,22 @@ Scene build_scene(input::Dictionary& dictionary) {
     for (const auto& other : pending)
       if (other.name == pb.name) b.fail("name", fmt::format("a body named '{}' exists", pb.name));
     pb.particles = build_body_particles(b.string("shape"), b, ctx);
+    // a body whose solid lies in a zone is made at the finest such zone's spacing
+    for (const auto& z : zones) {
+      bool inside = z.level > pb.level;
+      for (int d = 0; d < dim; ++d)
+        inside = inside && pb.particles.solid_lower[d] >= z.lower[d] &&
+                 pb.particles.solid_upper[d] <= z.upper[d];
+      if (inside) pb.level = z.level;
+    }
+    if (pb.level > 0) {
+      SceneContext fine = ctx;
+      fine.dp = resolution.spacing(pb.level);
+      fine.h = resolution.smoothing_length(pb.level);
+      pb.particles = build_body_particles(b.string("shape"), b, fine);
+    }
     pb.motion = build_body_motion(b.string("motion", "fixed"), b, ctx);
-    if (symmetry) keep_half_body(pb.particles, tank_lo[1], dp, b);
+    if (symmetry) keep_half_body(pb.particles, tank_lo[1], resolution.spacing(pb.level), b);
     if (pb.particles.check_fluid_overlap)
       for (std::size_t k = 0; k < blocks.size(); ++k)
         if (boxes_overlap(dim, blocks[k].lower, blocks[k].upper, pb.particles.solid_lower,
@@ -291,7 +369,8 @@ Scene build_scene(input::Dictionary& dictionary) {
   // ---- probes ----
   for (const Section& pr : root.sections("probes")) {
     const std::string kind = pr.choice(
-        "kind", {"surface_elevation", "pressure", "front", "energy", "density", "body"}, "");
+        "kind", {"surface_elevation", "pressure", "front", "energy", "mass", "density", "body"},
+        "");
     if (kind == "surface_elevation") {
       const auto at = pr.numbers("position", udim - 1);
       std::array<double, 2> xy{at[0], udim == 3 ? at[1] : 0.0};
@@ -305,6 +384,8 @@ Scene build_scene(input::Dictionary& dictionary) {
                                                     pr.number("band", 2.0 * h, Range::positive())));
     } else if (kind == "energy") {
       scene.probes.add(std::make_unique<EnergyProbe>(pr.string("prefix", "")));
+    } else if (kind == "mass") {
+      scene.probes.add(std::make_unique<MassProbe>(pr.string("prefix", ""), zones, levels));
     } else if (kind == "density") {
       scene.probes.add(std::make_unique<DensityRangeProbe>(pr.string("prefix", "")));
     } else if (kind == "body") {  // a moving body's series (sph/bodies/body_probe.hpp)
@@ -351,15 +432,26 @@ Scene build_scene(input::Dictionary& dictionary) {
   settings.dt_floor_factor = time.number("dt_floor", 0.05, Range::closed(0.0, 1.0));
   settings.boundary = boundary == "mdbc" ? BoundaryCondition::mdbc : BoundaryCondition::dbc;
   settings.symmetry_y = ctx.symmetry_y;
+  settings.levels = levels;
 
   dictionary.check_all_used();
 
   // ---- the particle budget, before any particle is made ----
   // (counted, not made: the walls from the lattice's extent, so a tiny dp is refused at once)
   double count = wall_point_count(dim, scene.tank, dp, layers, lid, symmetry);
-  for (const auto& b : blocks)
+  for (const auto& b : blocks) {
     count += static_cast<double>(b.count[0]) * static_cast<double>(b.count[1]) *
              static_cast<double>(b.count[2]);
+    // a zone of level L turns the particles of level L - 1 in it into 2^dim each
+    for (const auto& z : zones) {
+      double overlap = 1.0;
+      for (int d = 0; d < dim; ++d)
+        overlap *=
+            std::max(0.0, std::min(z.upper[d], b.upper[d]) - std::max(z.lower[d], b.lower[d]));
+      count += overlap * (1.0 / std::pow(resolution.spacing(z.level), dim) -
+                          1.0 / std::pow(resolution.spacing(z.level - 1), dim));
+    }
+  }
   for (const auto& b : pending) count += static_cast<double>(b.particles.position.size() / udim);
   if (count > static_cast<double>(max_particles))
     domain.fail(domain.has("max_particles") ? "max_particles" : "dp",
@@ -378,6 +470,26 @@ Scene build_scene(input::Dictionary& dictionary) {
     return false;
   };
   for (const auto& b : blocks) {
+    // the particle of lattice cell `cell` (sizes) centred at x, or, where a zone of the next level
+    // holds x, the 2^dim particles of its halves (in a fixed order)
+    auto fill_cell = [&](auto&& self, const double* x, const double* cell, int level) -> void {
+      if (refined_level(zones, dim, x, level) > level) {
+        const double half[3] = {0.5 * cell[0], 0.5 * cell[1], 0.5 * cell[2]};
+        for (int c = 0; c < (1 << dim); ++c) {
+          double xc[3] = {0, 0, 0};
+          for (int d = 0; d < dim; ++d) xc[d] = x[d] + ((c >> d) & 1 ? 0.25 : -0.25) * cell[d];
+          self(self, xc, half, level + 1);
+        }
+        return;
+      }
+      if (inside_a_solid(x)) return;  // fluid is cut around shaped bodies
+      const double depth_here = b.surface - x[dim - 1];
+      const double rho = b.hydrostatic ? ctx.eos.density(rho0 * gmag * depth_here) : rho0;
+      particles.add(x, b.velocity.data(), rho, ParticleKind::fluid, -1, level,
+                    smoothing_at(x, level));
+    };
+    double cell[3] = {0, 0, 0};
+    for (int d = 0; d < dim; ++d) cell[d] = (b.upper[d] - b.lower[d]) / b.count[d];
     for (long long k = 0; k < b.count[2]; ++k)
       for (long long j = 0; j < b.count[1]; ++j)
         for (long long i = 0; i < b.count[0]; ++i) {
@@ -385,10 +497,7 @@ Scene build_scene(input::Dictionary& dictionary) {
           double x[3];
           for (int d = 0; d < dim; ++d)
             x[d] = b.lower[d] + (idx[d] + 0.5) * (b.upper[d] - b.lower[d]) / b.count[d];
-          if (inside_a_solid(x)) continue;  // fluid is cut around shaped bodies
-          const double depth_here = b.surface - x[dim - 1];
-          const double rho = b.hydrostatic ? ctx.eos.density(rho0 * gmag * depth_here) : rho0;
-          particles.add(x, b.velocity.data(), rho, ParticleKind::fluid, -1);
+          fill_cell(fill_cell, x, cell, 0);
         }
   }
   std::vector<Body> bodies;
@@ -435,7 +544,8 @@ Scene build_scene(input::Dictionary& dictionary) {
           below = below && x[d] > blk.lower[d] && x[d] < blk.upper[d];
         if (below) rho = std::max(rho, ctx.eos.density(rho0 * gmag * (blk.surface - x[dim - 1])));
       }
-      particles.add(x, zero, rho, active ? ParticleKind::body : ParticleKind::wall, index);
+      particles.add(x, zero, rho, active ? ParticleKind::body : ParticleKind::wall, index, pb.level,
+                    smoothing_at(x, pb.level));
     }
     b.count = particles.size() - static_cast<std::size_t>(b.first_id);
     b.motion = std::move(pb.motion);

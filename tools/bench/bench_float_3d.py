@@ -1,9 +1,12 @@
 #!/usr/bin/python3
-"""Cost of the 3D float's free decay: the whole tank against the half tank with a symmetry plane,
-on 1 and 2 threads, optionally against a second `wec` build (e.g. the commit before a change).
+"""Cost of the 3D float's free decay: the whole tank against the half tank with a symmetry plane
+and the half tank with a fine zone around the float, on 1 and 2 threads, optionally against a
+second `wec` build (e.g. the commit before a change).
 
-Runs `wec run` on cases/wavestar_decay_3d.toml (whole tank, y in [-2, 2] m) and
-cases/wavestar_decay_half_3d.toml (half tank, symmetry = "y") at the float resolution --dp, each
+Runs `wec run` on cases/wavestar_decay_3d.toml (whole tank, y in [-2, 2] m),
+cases/wavestar_decay_half_3d.toml (half tank, symmetry = "y") and
+cases/wavestar_decay_half_zone_3d.toml (half tank, dp 2 x --dp outside a zone of --dp around the
+float: the float's resolution is the same in all three) at the float resolution --dp, each
 for --end simulated seconds, interleaved over --repeats rounds so all runs see the same machine
 load, and prints medians: particles, steps, wall time, particle-steps/s, the wall time scaled to
 the 6 s decay (wall x 6 / end: the still-water time step hardly changes), where a step's time
@@ -24,7 +27,21 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, HERE)
 import bench_sph  # noqa: E402  (run_wec, machine)
 
-SCENES = {'whole': 'cases/wavestar_decay_3d.toml', 'half': 'cases/wavestar_decay_half_3d.toml'}
+SCENES = {'whole': 'cases/wavestar_decay_3d.toml', 'half': 'cases/wavestar_decay_half_3d.toml',
+          'zone': 'cases/wavestar_decay_half_zone_3d.toml'}
+
+
+def zone_scene(dp):
+    """The fine-zone scene with its zone at dp (run_wec then sets the base dp to 2 dp)."""
+    import re
+    import tempfile
+    text = open(os.path.join(ROOT, SCENES['zone'])).read()
+    text, n = re.subn(r'(?m)^(dp\s*=\s*)0\.1\s*$', r'\g<1>%r' % dp, text)
+    if n != 1:
+        raise RuntimeError(SCENES['zone'] + ': no zone "dp = 0.1" line to replace')
+    path = os.path.join(tempfile.mkdtemp(prefix='wec_bench_zone_'), 'zone.toml')
+    open(path, 'w').write(text)
+    return path
 DECAY_SECONDS = 6.0
 
 
@@ -37,19 +54,24 @@ def main():
     ap.add_argument('--end', type=float, default=0.04, help='simulated seconds per run')
     ap.add_argument('--threads', default='1,2')
     ap.add_argument('--repeats', type=int, default=3)
+    ap.add_argument('--tanks', default='whole,half,zone')
     ap.add_argument('--json')
     args = ap.parse_args()
+    tanks = args.tanks.split(',')
     threads = [int(t) for t in args.threads.split(',')]
     builds = [('new', args.wec)] + ([('old', args.old_wec)] if args.old_wec else [])
     runs = {}
     for rep in range(args.repeats):
         for build, exe in builds:
-            for tank, scene in SCENES.items():
-                if build == 'old' and tank == 'half':
+            for tank in tanks:
+                if build == 'old' and tank != 'whole':
                     continue
+                scene, dp = SCENES[tank], args.dp
+                if tank == 'zone':
+                    scene, dp = zone_scene(args.dp), 2.0 * args.dp
                 for t in threads:
                     ns = argparse.Namespace(wec=exe, wec_evaluations_per_step=2)
-                    r = bench_sph.run_wec(ns, scene, args.dp, t, args.end)
+                    r = bench_sph.run_wec(ns, scene, dp, t, args.end)
                     runs.setdefault((build, tank, t), []).append(r)
                     print('round %d: %s %s %d thread(s): %.0f particles, %.0f steps, %.2f s, '
                           '%.3g particle-steps/s' % (rep + 1, build, tank, t, r['particles'],
@@ -81,6 +103,10 @@ def main():
         if ('new', 'whole', t) in by and ('new', 'half', t) in by:
             ratios['whole/half wall, %d thread(s)' % t] = (
                 by[('new', 'whole', t)]['wall_s'] / by[('new', 'half', t)]['wall_s'])
+        for peer in ('whole', 'half'):
+            if ('new', peer, t) in by and ('new', 'zone', t) in by:
+                ratios['%s/zone wall, %d thread(s)' % (peer, t)] = (
+                    by[('new', peer, t)]['wall_s'] / by[('new', 'zone', t)]['wall_s'])
         if ('old', 'whole', t) in by:
             ratios['old/new wall, whole, %d thread(s)' % t] = (
                 by[('old', 'whole', t)]['wall_s'] / by[('new', 'whole', t)]['wall_s'])

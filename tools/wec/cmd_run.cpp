@@ -122,8 +122,11 @@ int run_scene(const RunOptions& opt) {
     if (out.snapshot_interval > 0.0 && t >= next_snapshot) {
       const auto& p = sim.particles();
       const auto pressure = sim.pressures();
+      std::vector<double> spacing(p.size());
+      const sph::Resolution res = sim.settings().resolution();
+      for (std::size_t i = 0; i < p.size(); ++i) spacing[i] = res.spacing(p.level[i]);
       writer->write_snapshot({t, p.dim, p.size(), p.position.data(), p.velocity.data(),
-                              p.density.data(), pressure.data(), p.kind.data()});
+                              p.density.data(), pressure.data(), p.kind.data(), spacing.data()});
       next_snapshot = next_on_grid(t, out.snapshot_interval);
     }
   };
@@ -152,6 +155,16 @@ int run_scene(const RunOptions& opt) {
                                   .c_str()
                             : "",
         threads, threads == 1 ? "" : "s", dir.c_str());
+  if (!opt.quiet && settings.levels > 1) {
+    // variable resolution: the particles of each level
+    const sph::Resolution res = settings.resolution();
+    std::vector<std::size_t> count(settings.levels, 0);
+    for (int l : sim.particles().level) ++count[l];
+    std::string levels;
+    for (int l = 0; l < settings.levels; ++l)
+      levels += fmt::format("{}dp {:g} m: {} particles", l ? ", " : "", res.spacing(l), count[l]);
+    std::printf("  variable resolution, %d levels (%s)\n", settings.levels, levels.c_str());
+  }
   if (opt.resume.empty()) record();
 
   // ---- the run ----

@@ -37,15 +37,6 @@ std::string half_of(const std::string& whole, const std::string& lower_y,
   return replace_all(half, "[domain]\n", "[domain]\nsymmetry = \"y\"\n");
 }
 
-// max |a - b| over the series, relative to the range of a
-double relative_gap(const std::vector<double>& a, const std::vector<double>& b) {
-  const auto [lo, hi] = std::minmax_element(a.begin(), a.end());
-  double gap = 0.0;
-  for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k)
-    gap = std::max(gap, std::abs(a[k] - b[k]));
-  return gap / std::max(*hi - *lo, 1e-300);
-}
-
 }  // namespace
 
 // The 3D dam break between two side walls is symmetric about the tank's middle plane: the half
@@ -75,12 +66,12 @@ TEST(SymmetryPlane, HalfDamBreakFollowsTheWhole) {
   });
   EXPECT_EQ(outside, 0u);
   ASSERT_EQ(rw.rows.size(), rh.rows.size());
-  const double front = relative_gap(rw.column("front_x"), rh.column("front_x"));
-  const double kinetic = relative_gap(rw.column("kinetic_energy"), rh.column("kinetic_energy"));
+  const double front = scenetest::relative_gap(rw.column("front_x"), rh.column("front_x"));
+  const double kinetic = scenetest::relative_gap(rw.column("kinetic_energy"), rh.column("kinetic_energy"));
   const double potential =
-      relative_gap(rw.column("potential_energy"), rh.column("potential_energy"));
-  const double eta = relative_gap(rw.column("eta"), rh.column("eta"));
-  const double pressure = relative_gap(rw.column("p_column.fluid"), rh.column("p_column.fluid"));
+      scenetest::relative_gap(rw.column("potential_energy"), rh.column("potential_energy"));
+  const double eta = scenetest::relative_gap(rw.column("eta"), rh.column("eta"));
+  const double pressure = scenetest::relative_gap(rw.column("p_column.fluid"), rh.column("p_column.fluid"));
   std::printf("half vs whole gauge on the plane: elevation %.2e, pressure %.2e of range\n", eta,
               pressure);
   EXPECT_LT(eta, 1e-8);
@@ -117,7 +108,7 @@ TEST(SymmetryPlane, HalfFloatDecayFollowsTheWhole) {
   const auto theta = rw.column("float.theta");
   EXPECT_LT(*std::min_element(theta.begin(), theta.end()), 0.05);  // it swung down
   for (const char* c : {"float.theta", "float.moment_fluid", "float.pto_power"}) {
-    const double gap = relative_gap(rw.column(c), rh.column(c));
+    const double gap = scenetest::relative_gap(rw.column(c), rh.column(c));
     std::printf("half vs whole float decay: %s within %.2e of its range\n", c, gap);
     EXPECT_LT(gap, 1e-8) << c;  // round-off (the issue asks 1% of the range)
   }
@@ -209,19 +200,11 @@ TEST(SymmetryPlane, ResumedHalfRunRepeatsTheUninterruptedOne) {
 // Thread independence in 3D with the plane and a moving body (the parallel cell sort, list
 // offsets, images and load list): the half float decay steps bit-identically on 1 and 2 threads.
 TEST(SymmetryPlane, HalfFloatIsBitIdenticalOnOneAndTwoThreads) {
-  const int before = omp_get_max_threads();
-  auto run = [](int threads) {
-    omp_set_num_threads(threads);
-    Scene s = wec::sph::load_scene(scenetest::case_file("wavestar_decay_half_3d.toml"),
-                                   {"domain.dp=0.2"});
-    EXPECT_GT(s.simulation->particles().size(), 8192u);  // the threaded paths run
-    for (int k = 0; k < 25; ++k) s.simulation->step();
-    return s.simulation->save();
+  auto make = [] {
+    return wec::sph::load_scene(scenetest::case_file("wavestar_decay_half_3d.toml"),
+                                {"domain.dp=0.2"});
   };
-  const SimulationState one = run(1), two = run(2);
-  omp_set_num_threads(before);
-  EXPECT_EQ(one.reals.at("position"), two.reals.at("position"));
-  EXPECT_EQ(one.reals.at("velocity"), two.reals.at("velocity"));
-  EXPECT_EQ(one.reals.at("density"), two.reals.at("density"));
-  EXPECT_EQ(one.reals.at("body.float"), two.reals.at("body.float"));
+  scenetest::expect_bit_identical(scenetest::state_after(make, 25, 1),
+                                  scenetest::state_after(make, 25, 2),
+                                  {"position", "velocity", "density", "body.float"});
 }

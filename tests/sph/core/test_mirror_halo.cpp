@@ -134,8 +134,13 @@ TEST(MirrorHalo, ImageListIsTheBruteForceOne) {
   MirrorHalo halo(kPlane, {0, kPlane - 0.3, 0}, {1, kPlane + 0.3, 1}, radius);
   halo.build(x.data(), kind.data(), n, radius);
   std::vector<double> zeros(3 * n, 0.0), ones(n, 1.0);
-  halo.refresh(x.data(), zeros.data(), ones.data(), ones.data(), ones.data(), ones.data(),
-               kind.data());
+  PairInput in;
+  in.n = n;
+  in.position = x.data();
+  in.velocity = zeros.data();
+  in.density = in.pressure = in.inv_density = in.sound_speed = ones.data();
+  in.kind = kind.data();
+  halo.refresh(in);
   const PairHalo& ph = halo.pair_halo();
   std::size_t listed = 0;
   for (std::size_t i = 0; i < n; ++i) {

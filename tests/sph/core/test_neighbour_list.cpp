@@ -95,4 +95,65 @@ TEST(NeighbourList, MatchesBruteForce3D) {
   check<3>(3000, 0.13);
 }
 
+// Variable resolution: three levels (h, h/2, h/4) at random, with nested regions where only fine
+// particles are (so that the cell test skips cells): the pairs nearer than h_i + h_j + skin.
+template <int Dim>
+void check_variable(std::size_t n, double h) {
+  std::mt19937_64 rng(3u + Dim);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double skin = 0.1 * h / 4.0;
+  const Cloud<Dim> c = make_cloud<Dim>(n, 2.0 * h / 4.0 + skin, 9u + Dim);
+  std::vector<double> smoothing(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    // fine only in x0 < 0.3, coarse allowed beyond 0.6
+    const double x0 = c.x[i * Dim];
+    const int top = x0 < 0.3 ? 2 : (x0 < 0.6 ? 1 : 0);
+    const int level = std::min(2, top + static_cast<int>(u(rng) * 2.0));
+    smoothing[i] = h * std::ldexp(1.0, -level);
+  }
+  NeighbourList one, two;
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  wec::sph::build_variable_neighbour_list<Dim>(c.cells, c.x.data(), c.kind.data(), smoothing.data(),
+                                               c.fluid_prefix.data(), n, skin, one);
+  omp_set_num_threads(2);
+  wec::sph::build_variable_neighbour_list<Dim>(c.cells, c.x.data(), c.kind.data(), smoothing.data(),
+                                               c.fluid_prefix.data(), n, skin, two);
+  omp_set_num_threads(threads);
+  EXPECT_EQ(one.begin, two.begin);
+  EXPECT_EQ(one.index, two.index);
+  EXPECT_DOUBLE_EQ(one.radius, 2.0 * h + skin);
+
+  std::set<std::pair<std::size_t, std::size_t>> listed, brute;
+  constexpr int kFluid = static_cast<int>(wec::sph::ParticleKind::fluid);
+  std::size_t mixed = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t k = one.begin[i]; k < one.begin[i + 1]; ++k) {
+      listed.insert({i, one.index[k]});
+      if (k > one.begin[i]) {
+        EXPECT_LT(one.index[k - 1], one.index[k]);  // ascending
+      }
+    }
+    for (std::size_t j = i + 1; j < n; ++j) {
+      double r2 = 0.0;
+      for (int d = 0; d < Dim; ++d) r2 += std::pow(c.x[i * Dim + d] - c.x[j * Dim + d], 2);
+      const double rmax = smoothing[i] + smoothing[j] + skin;
+      if (r2 < rmax * rmax && (c.kind[i] == kFluid || c.kind[j] == kFluid)) {
+        brute.insert({i, j});
+        mixed += smoothing[i] != smoothing[j];
+      }
+    }
+  }
+  EXPECT_GT(brute.size(), 2 * n);
+  EXPECT_GT(mixed, n / 4);
+  EXPECT_EQ(listed, brute);
+}
+
+TEST(NeighbourList, VariableResolutionMatchesBruteForce2D) {
+  check_variable<2>(3000, 0.045);
+}
+TEST(NeighbourList, VariableResolutionMatchesBruteForce3D) {
+  check_variable<3>(3000, 0.13);
+}
+
 }  // namespace

@@ -1,0 +1,229 @@
+// Variable resolution ([[resolution.zones]], sph/core/resolution.hpp) on whole scenes: a zone
+// that holds no particle changes nothing but round-off; still water across a zone's interfaces
+// stays at rest and hydrostatic; the float's free decay with a fine zone around it has the period
+// and damping of the uniform fine run; mass is conserved exactly; bodies in a zone are made at its
+// spacing; runs resume and thread exactly; bad zones are refused before any work.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "sph/input/parameter_dictionary.hpp"
+#include "tests/sph/scene_run.hpp"
+
+using namespace wec::sph;
+namespace input = wec::input;
+
+namespace {
+
+Scene scene_from(const std::string& text, const std::vector<std::string>& sets = {}) {
+  auto d = input::Dictionary::from_string(text, "scene.toml");
+  for (const auto& s : sets) d->set(s);
+  return build_scene(*d);
+}
+
+std::string zone(const std::string& lower, const std::string& upper, double dp) {
+  return fmt::format("\n[[resolution.zones]]\nlower = {}\nupper = {}\ndp = {}\n", lower, upper, dp);
+}
+
+std::string with_mass_probe(const std::string& text) {
+  return text + "\n[[probes]]\nkind = \"mass\"\n";
+}
+
+double max_fluid_speed(const Simulation& sim) {
+  const auto& p = sim.particles();
+  const int dim = p.dim;
+  double v2 = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!p.is_fluid(i)) continue;
+    double s = 0.0;
+    for (int d = 0; d < dim; ++d) s += p.velocity[i * dim + d] * p.velocity[i * dim + d];
+    v2 = std::max(v2, s);
+  }
+  return std::sqrt(v2);
+}
+
+std::size_t count_level(const Simulation& sim, int level, bool fluid) {
+  const auto& p = sim.particles();
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) n += p.level[i] == level && p.is_fluid(i) == fluid;
+  return n;
+}
+
+}  // namespace
+
+// A zone where there is no fluid and no body leaves every particle at level 0 but runs the
+// variable-resolution loop (per-particle h and m, its own list and cells): the same run to
+// round-off.
+TEST(VariableResolution, AnEmptyZoneGivesTheUniformRun) {
+  scenetest::SingleThread one_thread;
+  const std::string text = scenetest::read_text(scenetest::case_file("still_water_2d.toml"));
+  const std::vector<std::string> sets{"domain.dp=0.02", "time.end=0.3"};
+  Scene uniform = scene_from(text, sets);
+  Scene zoned = scene_from(text + zone("[0.0, 0.38]", "[0.6, 0.45]", 0.01), sets);
+  ASSERT_EQ(zoned.simulation->settings().levels, 2);
+  ASSERT_EQ(count_level(*zoned.simulation, 1, true) + count_level(*zoned.simulation, 1, false), 0u);
+  const auto a = scenetest::run(uniform, 0.3, 0.01), b = scenetest::run(zoned, 0.3, 0.01);
+  for (const std::string ch : {"p_bottom", "p_mid", "kinetic_energy", "potential_energy"}) {
+    SCOPED_TRACE(ch);
+    const double scale = std::max(std::abs(a.column(ch).back()), 1e-300);
+    double gap = 0.0;
+    for (std::size_t k = 0; k < a.rows.size(); ++k)
+      gap = std::max(gap, std::abs(a.column(ch)[k] - b.column(ch)[k]));
+    EXPECT_LT(gap, 1e-9 * scale);
+  }
+}
+
+// Still water with a fine zone inside the water (interfaces on three sides, the surface in it):
+// the pressure is hydrostatic on both sides within 2%, no particle leaves the tank, the mass is
+// the initial one exactly, and the interface noise stays below 4% of sqrt(g H) over the second
+// second. Measured (dp 0.02 / 0.01 m, 10 s runs of the same scene): the largest speed is 1.2% of
+// sqrt(g H) at 10 s (the target is 1%: missed), against 0.12% in the uniform dp 0.01 m
+// tank, and 17% of the fine particles have crossed one coarse spacing out of the zone
+// (docs/SCENES.md).
+TEST(VariableResolution, StillWaterStaysAtRestAcrossTheInterfaces2D) {
+  scenetest::SingleThread one_thread;
+  const double g = 9.81, H = 0.3, rho0 = 1000.0, t_end = 2.0;
+  std::string text = scenetest::read_text(scenetest::case_file("still_water_2d.toml"));
+  text += "\n[[probes]]\nkind = \"pressure\"\nname = \"p_coarse\"\nposition = [0.1, 0.1]\n";
+  text += "\n[[probes]]\nkind = \"pressure\"\nname = \"p_fine\"\nposition = [0.3, 0.1]\n";
+  Scene scene = scene_from(with_mass_probe(text) + zone("[0.2, 0.06]", "[0.4, 0.4]", 0.01),
+                           {"domain.dp=0.02"});
+  const Simulation& sim = *scene.simulation;
+  ASSERT_GT(count_level(sim, 1, true), 400u);
+  ASSERT_GT(count_level(sim, 0, true), 200u);
+  std::size_t worst_outside = 0;
+  double vmax_late = 0.0;
+  auto series = scenetest::run(scene, t_end, 0.01, [&](const Simulation& s) {
+    worst_outside = std::max(worst_outside, scenetest::fluid_outside_tank(scene, 0.0, false));
+    if (s.time() > 0.5 * t_end) vmax_late = std::max(vmax_late, max_fluid_speed(s));
+  });
+  auto late_mean = [&](const std::string& channel) {
+    const auto p = series.column(channel);
+    double mean = 0.0;
+    int count = 0;
+    for (std::size_t k = 0; k < p.size(); ++k)
+      if (series.time[k] >= t_end - 0.2) mean += p[k], ++count;
+    return mean / count;
+  };
+  const double expected = rho0 * g * (H - 0.1);
+  const auto mass = series.column("fluid_mass");
+  const auto drift = series.column("level1_outside_zones");
+  std::printf(
+      "still water across a zone: p coarse %+.2f%%, p fine %+.2f%% of rho g d; max |v| over the "
+      "second half %.3g m/s = %.2f%% of sqrt(gH); mass change %.2g; level-1 particles outside "
+      "the zone %.2f%%\n",
+      100 * (late_mean("p_coarse") / expected - 1), 100 * (late_mean("p_fine") / expected - 1),
+      vmax_late, 100 * vmax_late / std::sqrt(g * H), mass.back() / mass.front() - 1.0,
+      100 * drift.back());
+  EXPECT_NEAR(late_mean("p_coarse") / expected, 1.0, 0.02);
+  EXPECT_NEAR(late_mean("p_fine") / expected, 1.0, 0.02);
+  EXPECT_LT(vmax_late, 0.04 * std::sqrt(g * H));
+  EXPECT_EQ(worst_outside, 0u);
+  EXPECT_EQ(mass.back(), mass.front());
+  EXPECT_EQ(drift.front(), 0.0);
+  EXPECT_LT(drift.back(), 0.05);
+}
+
+// The float's free decay (2D section) with a zone of dp 0.05 m around the float and its arm,
+// dp 0.1 m elsewhere, against the uniform dp 0.05 m run: damped period within 1.5% and damping
+// ratio within 5% over the first swing and return (three extrema; later the closed tank's
+// reflections take over), and theta(t) nearer the fine run than the uniform dp 0.1 m run is, by
+// 2x at least (measured: 1.3% against 5.5% of the range). The float is made at the zone's
+// spacing. With h jumping at the zone's edge (transition 0) theta was 11.5% off.
+TEST(VariableResolution, FloatDecayWithAFineZoneIsTheUniformFineOne2D) {
+  scenetest::SingleThread one_thread;
+  const std::string text = scenetest::read_text(scenetest::case_file("wavestar_decay_2d.toml"));
+  const double t_end = 4.2;
+  Scene coarse = scene_from(text, {"domain.dp=0.1"});
+  Scene fine = scene_from(text, {"domain.dp=0.05"});
+  Scene zoned = scene_from(text + zone("[3.0, -1.5]", "[7.0, 2.0]", 0.05), {"domain.dp=0.1"});
+  const Simulation& z = *zoned.simulation;
+  ASSERT_EQ(z.settings().levels, 2);
+  // every particle of the float is at level 1
+  const auto& p = z.particles();
+  std::size_t float_particles = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.body[i] == 1) {
+      EXPECT_EQ(p.level[i], 1);
+      ++float_particles;
+    }
+  EXPECT_GT(float_particles, 100u);
+  std::printf("float decay: uniform fine %zu particles, with the zone %zu (%zu fine fluid)\n",
+              fine.simulation->particles().size(), z.particles().size(), count_level(z, 1, true));
+  const auto a = scenetest::run(fine, t_end, 0.01), b = scenetest::run(zoned, t_end, 0.01),
+             c = scenetest::run(coarse, t_end, 0.01);
+  const scenetest::Decay da = scenetest::decay_of(a.time, a.column("float.theta"), 2),
+              db = scenetest::decay_of(b.time, b.column("float.theta"), 2);
+  const double gap_zone = scenetest::relative_gap(a.column("float.theta"), b.column("float.theta"));
+  const double gap_coarse = scenetest::relative_gap(a.column("float.theta"), c.column("float.theta"));
+  std::printf(
+      "float decay: uniform dp 0.05 T_d %.4f s zeta %.4f; zone dp 0.05 in 0.1 T_d %.4f s (%+.2f%%) "
+      "zeta %.4f (%+.2f%%); theta gap to the fine run %.2f%% of its range (uniform dp 0.1: "
+      "%.2f%%)\n",
+      da.period, da.zeta, db.period, 100 * (db.period / da.period - 1), db.zeta,
+      100 * (db.zeta / da.zeta - 1), 100 * gap_zone, 100 * gap_coarse);
+  ASSERT_GT(da.period, 1.0);
+  EXPECT_NEAR(db.period / da.period, 1.0, 0.015);
+  EXPECT_NEAR(db.zeta / da.zeta, 1.0, 0.05);
+  EXPECT_LT(gap_zone, 0.5 * gap_coarse);
+}
+
+// Checkpoint and resume with zones: the resumed run repeats the uninterrupted one exactly.
+TEST(VariableResolution, ResumedRunRepeatsTheUninterruptedOne) {
+  scenetest::SingleThread one_thread;
+  const std::string text = scenetest::read_text(scenetest::case_file("still_water_2d.toml")) +
+                           zone("[0.2, 0.06]", "[0.4, 0.4]", 0.01);
+  Scene a = scene_from(text, {"domain.dp=0.02"}), b = scene_from(text, {"domain.dp=0.02"});
+  for (int k = 0; k < 40; ++k) a.simulation->step();
+  b.simulation->restore(a.simulation->save());
+  for (int k = 0; k < 40; ++k) {
+    a.simulation->step();
+    b.simulation->step();
+  }
+  EXPECT_EQ(a.simulation->particles().position, b.simulation->particles().position);
+  EXPECT_EQ(a.simulation->particles().density, b.simulation->particles().density);
+  EXPECT_EQ(a.simulation->particles().level, b.simulation->particles().level);
+}
+
+// 3D half float with a fine zone around it: 1 and 2 threads step bit-identically (the variable
+// list, the images with their masses, the per-body load masses).
+TEST(VariableResolution, HalfFloatWithAZoneIsBitIdenticalOnOneAndTwoThreads) {
+  const std::string text =
+      scenetest::read_text(scenetest::case_file("wavestar_decay_half_3d.toml")) +
+      zone("[4.0, 0.0, -1.0]", "[6.0, 1.0, 2.0]", 0.1);
+  auto make = [&] {
+    Scene s = scene_from(text, {"domain.dp=0.2"});
+    EXPECT_GT(count_level(*s.simulation, 1, true), 1000u);
+    return s;
+  };
+  scenetest::expect_bit_identical(scenetest::state_after(make, 20, 1),
+                                  scenetest::state_after(make, 20, 2),
+                                  {"position", "velocity", "density", "body.float"});
+}
+
+// Zones that are not a halving of dp, not nested in the level above, or with mDBC are refused
+// with the key that is wrong.
+TEST(VariableResolution, RefusesZonesItCannotRun) {
+  const std::string text = scenetest::read_text(scenetest::case_file("still_water_2d.toml"));
+  auto refusal = [&](const std::string& extra, const std::vector<std::string>& sets = {}) {
+    try {
+      scene_from(text + extra, sets);
+    } catch (const input::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(refusal(zone("[0.2, 0.06]", "[0.4, 0.2]", 0.004)).find("halved"), std::string::npos);
+  EXPECT_NE(refusal(zone("[0.2, 0.06]", "[0.4, 0.2]", 0.0025)).find("inside a zone of dp 0.005"),
+            std::string::npos);
+  EXPECT_NE(refusal(zone("[0.2, 0.06]", "[0.4, 0.2]", 0.005), {"domain.boundary=mdbc"}).find("dbc"),
+            std::string::npos);
+  EXPECT_NE(refusal(zone("[0.2, 0.06]", "[0.1, 0.2]", 0.005)).find("above 'lower'"),
+            std::string::npos);
+  EXPECT_EQ(refusal(zone("[0.2, 0.06]", "[0.4, 0.2]", 0.005) +
+                    zone("[0.25, 0.1]", "[0.3, 0.15]", 0.0025)),
+            "accepted");
+}
