@@ -332,21 +332,30 @@ Scene build_scene(input::Dictionary& dictionary) {
     if (pb.name == "tank") b.fail("name", "'tank' is the name of the tank's walls");
     for (const auto& other : pending)
       if (other.name == pb.name) b.fail("name", fmt::format("a body named '{}' exists", pb.name));
-    pb.particles = build_body_particles(b.string("shape"), b, ctx);
-    // a body whose solid lies in a zone is made at the finest such zone's spacing
-    for (const auto& z : zones) {
+    // a body whose solid lies in a zone is made at the finest such zone's spacing: made first at
+    // the finest spacing of the scene (a body too small for the base dp may fit a zone's), then
+    // again at its zone's if that is coarser
+    auto context_at = [&](int level) {
+      SceneContext c = ctx;
+      c.dp = resolution.spacing(level);
+      c.h = resolution.smoothing_length(level);
+      return c;
+    };
+    const int finest = levels - 1;
+    pb.particles = build_body_particles(b.string("shape"), b, context_at(finest));
+    for (ResolutionZone z : zones) {
+      // with a symmetry plane, a zone from the plane up is half of one mirrored about it (the
+      // body is given whole)
+      if (symmetry && z.lower[1] <= tank_lo[1] + 1e-9 * dp)
+        z.lower[1] = std::min(z.lower[1], 2.0 * tank_lo[1] - z.upper[1]);
       bool inside = z.level > pb.level;
       for (int d = 0; d < dim; ++d)
         inside = inside && pb.particles.solid_lower[d] >= z.lower[d] &&
                  pb.particles.solid_upper[d] <= z.upper[d];
       if (inside) pb.level = z.level;
     }
-    if (pb.level > 0) {
-      SceneContext fine = ctx;
-      fine.dp = resolution.spacing(pb.level);
-      fine.h = resolution.smoothing_length(pb.level);
-      pb.particles = build_body_particles(b.string("shape"), b, fine);
-    }
+    if (pb.level != finest)
+      pb.particles = build_body_particles(b.string("shape"), b, context_at(pb.level));
     pb.motion = build_body_motion(b.string("motion", "fixed"), b, ctx);
     if (symmetry) keep_half_body(pb.particles, tank_lo[1], resolution.spacing(pb.level), b);
     if (pb.particles.check_fluid_overlap)

@@ -1,8 +1,8 @@
 // The 3D float's free decay in the half tank (symmetry plane) with a fine zone of dp 0.1 m around
 // it and dp 0.2 m elsewhere (cases/wavestar_decay_half_zone_3d.toml), against the uniform
-// dp 0.1 m half tank (cases/wavestar_decay_half_3d.toml) over the first two periods: damped
+// dp 0.1 m half tank (cases/wavestar_decay_half_3d.toml) over its first 3.2 s: damped
 // period within 1.5%, damping ratio within 5% (first three extrema), and theta(t) nearer the
-// uniform fine run than the uniform dp 0.2 m run is. Two threads; about 20 min here.
+// uniform fine run than the uniform dp 0.2 m run is. Two threads; about 25 min here.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -13,7 +13,7 @@ using namespace wec::sph;
 TEST(VariableResolution3D, HalfFloatDecayWithAZoneIsTheUniformFineOne) {
   const int before = omp_get_max_threads();
   omp_set_num_threads(2);
-  const double t_end = 4.0;
+  const double t_end = 3.2;  // the first three extrema (T_d about 1.85 s)
   auto decay = [&](const std::string& scene, const std::vector<std::string>& sets) {
     Scene s = load_scene(scenetest::case_file(scene), sets);
     std::printf("%s: %zu particles\n", scene.c_str(), s.simulation->particles().size());

@@ -156,9 +156,10 @@ TEST(VariableResolution, FloatDecayWithAFineZoneIsTheUniformFineOne2D) {
   const auto a = scenetest::run(fine, t_end, 0.01), b = scenetest::run(zoned, t_end, 0.01),
              c = scenetest::run(coarse, t_end, 0.01);
   const scenetest::Decay da = scenetest::decay_of(a.time, a.column("float.theta"), 2),
-              db = scenetest::decay_of(b.time, b.column("float.theta"), 2);
+                         db = scenetest::decay_of(b.time, b.column("float.theta"), 2);
   const double gap_zone = scenetest::relative_gap(a.column("float.theta"), b.column("float.theta"));
-  const double gap_coarse = scenetest::relative_gap(a.column("float.theta"), c.column("float.theta"));
+  const double gap_coarse =
+      scenetest::relative_gap(a.column("float.theta"), c.column("float.theta"));
   std::printf(
       "float decay: uniform dp 0.05 T_d %.4f s zeta %.4f; zone dp 0.05 in 0.1 T_d %.4f s (%+.2f%%) "
       "zeta %.4f (%+.2f%%); theta gap to the fine run %.2f%% of its range (uniform dp 0.1: "
@@ -193,10 +194,16 @@ TEST(VariableResolution, ResumedRunRepeatsTheUninterruptedOne) {
 TEST(VariableResolution, HalfFloatWithAZoneIsBitIdenticalOnOneAndTwoThreads) {
   const std::string text =
       scenetest::read_text(scenetest::case_file("wavestar_decay_half_3d.toml")) +
-      zone("[4.0, 0.0, -1.0]", "[6.0, 1.0, 2.0]", 0.1);
+      zone("[3.0, 0.0, -1.0]", "[6.0, 1.0, 2.0]", 0.1);
   auto make = [&] {
     Scene s = scene_from(text, {"domain.dp=0.2"});
     EXPECT_GT(count_level(*s.simulation, 1, true), 1000u);
+    // the float (given whole, its half kept) lies in the zone and its mirror: made at 0.1 m
+    const auto& p = s.simulation->particles();
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.body[i] == 1) {
+        EXPECT_EQ(p.level[i], 1) << "float particle " << i;
+      }
     return s;
   };
   scenetest::expect_bit_identical(scenetest::state_after(make, 20, 1),
