@@ -53,12 +53,14 @@ TEST(VariableResolutionWaves, RegularWaveCrossesAFineZone2D) {
   omp_set_num_threads(2);
   const double end = 13.0, T = 2.8, zone_start = 2.5;
   auto run = [&](const std::string& dp, bool zone) {
-    auto d = wec::input::Dictionary::from_file(st::case_file("wave_tank_ci_2d.toml"));
+    std::string text = st::read_text(st::case_file("wave_tank_ci_2d.toml"));
+    if (zone)
+      text +=
+          fmt::format("\n[[resolution.zones]]\nlower = [{}, -1.5]\nupper = [4.5, 1.0]\ndp = 0.05\n",
+                      zone_start);
+    auto d = wec::input::Dictionary::from_string(text, "wave_tank_ci_2d.toml");
     d->set("domain.dp=" + dp);
     d->set("bodies.paddle.prescribed.ramp_periods=1.0");
-    if (zone)
-      d->set(fmt::format("resolution.zones+={{lower = [{}, -1.5], upper = [4.5, 1.0], dp = 0.05}}",
-                         zone_start));
     Scene scene = build_scene(*d);
     std::printf("dp %s%s: %zu particles\n", dp.c_str(), zone ? " + zone" : "",
                 scene.simulation->particles().size());
