@@ -200,9 +200,10 @@ void Simulation::sort_by_cell(bool with_saved_state) {
   permute(p_.kind, order_, 1, scratch_int_);
   permute(p_.body, order_, 1, scratch_int_);
   permute(p_.id, order_, 1, scratch_int64_);
-  permute(p_.level, order_, 1, scratch_int_);
-  permute(p_.smoothing_length, order_, 1, scratch_real_);
   if (variable()) {
+    // (uniform: every level 0 and every h the scene's, nothing to reorder)
+    permute(p_.level, order_, 1, scratch_int_);
+    permute(p_.smoothing_length, order_, 1, scratch_real_);
     // each particle's mass, in slot order, for the pair loop
     const auto m = settings_.resolution().masses();
     particle_mass_.resize(p_.size());

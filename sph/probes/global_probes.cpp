@@ -60,6 +60,15 @@ void MassProbe::measure(const Simulation& sim, std::vector<double>& values) cons
   const auto mass = sim.settings().resolution().masses();
   std::vector<std::size_t> by_id(p.size());  // id order: independent of the cell sort
   for (std::size_t i = 0; i < p.size(); ++i) by_id[p.id[i]] = i;
+  // each zone grown by one coarser spacing: the settling of the lattice is not a drift
+  std::vector<ResolutionZone> grown = zones_;
+  for (auto& z : grown) {
+    const double margin = sim.settings().resolution().spacing(z.level - 1);
+    for (int d = 0; d < dim; ++d) {
+      z.lower[d] -= margin;
+      z.upper[d] += margin;
+    }
+  }
   double total = 0.0;
   std::vector<double> count(levels_, 0.0), outside(levels_, 0.0);
   for (std::size_t i : by_id) {
@@ -69,16 +78,8 @@ void MassProbe::measure(const Simulation& sim, std::vector<double>& values) cons
     if (l == 0 || l >= levels_) continue;
     count[l] += 1.0;
     const double* x = &p.position[i * dim];
-    // (within one coarser spacing of its zone: the settling of the lattice is not a drift)
-    const double margin = sim.settings().resolution().spacing(l - 1);
     bool in_zone = false;
-    for (ResolutionZone z : zones_) {
-      for (int d = 0; d < dim; ++d) {
-        z.lower[d] -= margin;
-        z.upper[d] += margin;
-      }
-      in_zone = in_zone || (z.level == l && z.contains(dim, x));
-    }
+    for (const auto& z : grown) in_zone = in_zone || (z.level == l && z.contains(dim, x));
     if (!in_zone) outside[l] += 1.0;
   }
   values.push_back((sim.settings().symmetry_y ? 2.0 : 1.0) * total);

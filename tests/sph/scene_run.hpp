@@ -9,6 +9,7 @@
 #include <functional>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sph/scene/scene.hpp"
@@ -84,6 +85,19 @@ inline SimulationState state_after(const std::function<Scene()>& make, int steps
   for (int k = 0; k < steps; ++k) s.simulation->step();
   omp_set_num_threads(before);
   return s.simulation->save();
+}
+// Two scenes from `make`: the first steps `steps` times, the second is restored from its state,
+// then both step `steps` more (a resumed run must repeat the uninterrupted one).
+inline std::pair<Scene, Scene> uninterrupted_and_resumed(const std::function<Scene()>& make,
+                                                         int steps) {
+  std::pair<Scene, Scene> runs{make(), make()};
+  for (int k = 0; k < steps; ++k) runs.first.simulation->step();
+  runs.second.simulation->restore(runs.first.simulation->save());
+  for (int k = 0; k < steps; ++k) {
+    runs.first.simulation->step();
+    runs.second.simulation->step();
+  }
+  return runs;
 }
 inline void expect_bit_identical(const SimulationState& a, const SimulationState& b,
                                  const std::vector<std::string>& fields) {

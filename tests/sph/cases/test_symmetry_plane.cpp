@@ -67,11 +67,13 @@ TEST(SymmetryPlane, HalfDamBreakFollowsTheWhole) {
   EXPECT_EQ(outside, 0u);
   ASSERT_EQ(rw.rows.size(), rh.rows.size());
   const double front = scenetest::relative_gap(rw.column("front_x"), rh.column("front_x"));
-  const double kinetic = scenetest::relative_gap(rw.column("kinetic_energy"), rh.column("kinetic_energy"));
+  const double kinetic =
+      scenetest::relative_gap(rw.column("kinetic_energy"), rh.column("kinetic_energy"));
   const double potential =
       scenetest::relative_gap(rw.column("potential_energy"), rh.column("potential_energy"));
   const double eta = scenetest::relative_gap(rw.column("eta"), rh.column("eta"));
-  const double pressure = scenetest::relative_gap(rw.column("p_column.fluid"), rh.column("p_column.fluid"));
+  const double pressure =
+      scenetest::relative_gap(rw.column("p_column.fluid"), rh.column("p_column.fluid"));
   std::printf("half vs whole gauge on the plane: elevation %.2e, pressure %.2e of range\n", eta,
               pressure);
   EXPECT_LT(eta, 1e-8);
@@ -186,13 +188,8 @@ TEST(SymmetryPlane, ResumedHalfRunRepeatsTheUninterruptedOne) {
       replace_all(replace_all(whole, "lower = [0.0, 0.0, 0.0]", "lower = [0.0, 0.028575, 0.0]"),
                   "[domain]\n", "[domain]\nsymmetry = \"y\"\n");
   const std::vector<std::string> sets{fmt::format("domain.dp={:.17g}", 0.05715 / 8.0)};
-  Scene a = scene_from(half, sets), b = scene_from(half, sets);
-  for (int k = 0; k < 30; ++k) a.simulation->step();
-  b.simulation->restore(a.simulation->save());
-  for (int k = 0; k < 30; ++k) {
-    a.simulation->step();
-    b.simulation->step();
-  }
+  const auto [a, b] =
+      scenetest::uninterrupted_and_resumed([&] { return scene_from(half, sets); }, 30);
   EXPECT_EQ(a.simulation->particles().position, b.simulation->particles().position);
   EXPECT_EQ(a.simulation->particles().density, b.simulation->particles().density);
 }

@@ -177,13 +177,8 @@ TEST(VariableResolution, ResumedRunRepeatsTheUninterruptedOne) {
   scenetest::SingleThread one_thread;
   const std::string text = scenetest::read_text(scenetest::case_file("still_water_2d.toml")) +
                            zone("[0.2, 0.06]", "[0.4, 0.4]", 0.01);
-  Scene a = scene_from(text, {"domain.dp=0.02"}), b = scene_from(text, {"domain.dp=0.02"});
-  for (int k = 0; k < 40; ++k) a.simulation->step();
-  b.simulation->restore(a.simulation->save());
-  for (int k = 0; k < 40; ++k) {
-    a.simulation->step();
-    b.simulation->step();
-  }
+  const auto [a, b] = scenetest::uninterrupted_and_resumed(
+      [&] { return scene_from(text, {"domain.dp=0.02"}); }, 40);
   EXPECT_EQ(a.simulation->particles().position, b.simulation->particles().position);
   EXPECT_EQ(a.simulation->particles().density, b.simulation->particles().density);
   EXPECT_EQ(a.simulation->particles().level, b.simulation->particles().level);
