@@ -4,9 +4,10 @@
 #   bash tools/check_standalone.sh --references   # no tracked source, test, tool, scene or CMake file
 #                                                 # names a path outside the repository (ctest runs this)
 #   bash tools/check_standalone.sh                # git-clones HEAD into an empty temporary folder (no
-#                                                 # ../shared beside it), configures, builds wec, test_sph
+#                                                 # folder beside it), configures, builds wec, test_sph
 #                                                 # and test_rom, runs the four tests that used to read
-#                                                 # ../shared, and runs the main job's optimisation
+#                                                 # data beside the repository, and runs the main job's
+#                                                 # optimisation
 #   bash tools/check_standalone.sh --full         # the same clone, then the README's two commands
 #                                                 # (tools/run_tests.sh and tools/run_main.sh) in it
 #
@@ -16,15 +17,19 @@ set -euo pipefail
 src=$(cd "$(dirname "$0")/.." && pwd)
 mode=${1:-clone}
 
-# Paths to reference data outside the repository, as the code once spelled them.
-pattern='\.\./shared|WECSPH_SHARED_DIR|/work/shared'
+# Paths to reference data outside the repository, as the code once spelled them (the parent
+# folder's reference-data directory, its environment variable, its absolute path). Assembled
+# from parts, so that this script, which reads nothing outside, does not spell them itself.
+outside=shar
+outside+=ed
+pattern="\\.\\./$outside|WECSPH_${outside^^}_DIR|/work/$outside"
 if [ "$mode" = "--references" ]; then
   cd "$src"
-  # docs/ may name where a table was copied from; this script spells the pattern itself
+  # docs/ may name where a table was copied from
   if git rev-parse --is-inside-work-tree >/dev/null 2>&1; then
-    hits=$(git grep -nE "$pattern" -- . ':!docs/' ':!tools/check_standalone.sh' || true)
+    hits=$(git grep -nE "$pattern" -- . ':!docs/' || true)
   else
-    hits=$(grep -rnIE "$pattern" --exclude-dir=docs --exclude-dir='build*' --exclude=check_standalone.sh . || true)
+    hits=$(grep -rnIE "$pattern" --exclude-dir=docs --exclude-dir='build*' . || true)
   fi
   if [ -n "$hits" ]; then
     echo "files that read or name data outside the repository (copy the table into data/ instead):"
@@ -38,7 +43,7 @@ fi
 tmp=$(mktemp -d)
 if [ "${WECSPH_KEEP:-0}" = 1 ]; then echo "== keeping $tmp"; else trap 'rm -rf "$tmp"' EXIT; fi
 git clone -q "$src" "$tmp/wecsph"
-[ ! -e "$tmp/shared" ] || { echo "$tmp/shared exists"; exit 1; }
+[ ! -e "$tmp/$outside" ] || { echo "$tmp/$outside exists"; exit 1; }
 cd "$tmp/wecsph"
 echo "== clone of $(git rev-parse --short=12 HEAD) in $tmp/wecsph"
 if [ "$mode" = "--full" ]; then
