@@ -1,7 +1,8 @@
 cmake_minimum_required(VERSION 3.25)
 project(wecsph VERSION 0.1.0 LANGUAGES CXX C)
 
-# wecsph: SPH solver (sph) -> calibration -> reduced-order pitch model (rom) -> optimisation (tools).
+# wecsph: SPH solver (sph) -> calibration -> reduced-order pitch model (rom) -> optimisation (tools);
+# sph and rom each depend only on common (device geometry, wave theory, the checked TOML reader).
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -41,6 +42,7 @@ add_library(wecsph_warnings INTERFACE)
 target_compile_options(wecsph_warnings INTERFACE -Wall -Wextra $<$<BOOL:${WECSPH_WERROR}>:-Werror>
                                                  $<$<BOOL:${WECSPH_NATIVE}>:-march=native>)
 
+add_subdirectory(common)
 add_subdirectory(sph)
 add_subdirectory(rom)
 add_subdirectory(calibration)

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "sph/input/parameter_dictionary.hpp"
+#include "common/input/parameter_dictionary.hpp"
 
 namespace wec::calibration {
 

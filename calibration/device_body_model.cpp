@@ -2,8 +2,8 @@
 
 #include "calibration/rom_decay_simulator.hpp"
 #include "calibration/tabulated_function.hpp"
+#include "common/waves/wave_theory.hpp"
 #include "rom/hydrostatics.hpp"
-#include "sph/waves/wave_theory.hpp"
 
 namespace wec::calibration {
 

@@ -7,7 +7,7 @@
 
 #include "calibration/calibration_error.hpp"
 #include "calibration/scene_edit.hpp"
-#include "sph/input/parameter_dictionary.hpp"
+#include "common/input/parameter_dictionary.hpp"
 #include "sph/io/hdf5_handle.hpp"
 
 namespace wec::calibration {

@@ -8,7 +8,7 @@
 #include <toml++/toml.h>
 
 #include "calibration/device_file_writer.hpp"
-#include "sph/input/parameter_dictionary.hpp"
+#include "common/input/parameter_dictionary.hpp"
 
 namespace wec::calibration {
 

@@ -1,7 +1,9 @@
 # wecsph::rom — reduced-order pitch model (hydrostatics, excitation, radiation, PTO), CVODE, NLopt.
 file(GLOB_RECURSE WECSPH_ROM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-set(WECSPH_ROM_DEPS wecsph::sph NLopt::nlopt SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
-                    SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
+# It depends on wecsph::common only, never on the SPH solver (Repository.LibrariesIncludeOnlyBelowThem).
+set(WECSPH_ROM_DEPS wecsph::common OpenMP::OpenMP_CXX NLopt::nlopt SUNDIALS::cvode_shared
+                    SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
+                    SUNDIALS::sunlinsoldense_shared)
 if(WECSPH_ROM_SOURCES)
   add_library(wecsph_rom STATIC ${WECSPH_ROM_SOURCES})
   target_link_libraries(wecsph_rom PUBLIC ${WECSPH_ROM_DEPS} PRIVATE wecsph_warnings)

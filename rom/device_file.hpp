@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "sph/geometry/device_geometry.hpp"
-#include "sph/input/parameter_dictionary.hpp"
+#include "common/geometry/device_geometry.hpp"
+#include "common/input/parameter_dictionary.hpp"
 
 namespace wec::rom {
 

@@ -4,9 +4,9 @@
 // M(t) = r(t) Σ |X(ω_i)| a_i cos(ω_i t + ψ_i + arg X(ω_i)), with r(t) a half-cosine ramp.
 #include <vector>
 
+#include "common/waves/wave_theory.hpp"
 #include "rom/device_file.hpp"
 #include "rom/uniform_table.hpp"
-#include "sph/waves/wave_theory.hpp"
 
 namespace wec::rom {
 

@@ -20,7 +20,7 @@
 
 #include <Eigen/Dense>
 
-#include "sph/geometry/device_geometry.hpp"
+#include "common/geometry/device_geometry.hpp"
 
 namespace wec::rom {
 

@@ -6,8 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "common/input/parameter_dictionary.hpp"
 #include "rom/frequency_domain.hpp"
-#include "sph/input/parameter_dictionary.hpp"
 
 namespace wec::rom {
 

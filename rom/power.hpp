@@ -6,13 +6,13 @@
 #include <memory>
 #include <vector>
 
+#include "common/waves/wave_theory.hpp"
 #include "rom/control.hpp"
 #include "rom/cvode_integrator.hpp"
 #include "rom/device_file.hpp"
 #include "rom/fidelity.hpp"
 #include "rom/linear_theory.hpp"
 #include "rom/pitch_model.hpp"
-#include "sph/waves/wave_theory.hpp"
 
 namespace wec::rom {
 

@@ -9,9 +9,9 @@
 
 #include <fmt/format.h>
 
+#include "common/input/parameter_dictionary.hpp"
 #include "rom/linear_theory.hpp"
 #include "rom/optimise.hpp"
-#include "sph/input/parameter_dictionary.hpp"
 
 namespace wec::rom {
 

@@ -10,8 +10,8 @@
 
 #include <Eigen/Dense>
 
+#include "common/geometry/device_geometry.hpp"
 #include "rom/hydrostatics.hpp"
-#include "sph/geometry/device_geometry.hpp"
 
 namespace wec::rom {
 

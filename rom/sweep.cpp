@@ -6,7 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "sph/input/parameter_dictionary.hpp"
+#include "common/input/parameter_dictionary.hpp"
 
 namespace wec::rom {
 

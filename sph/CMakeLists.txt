@@ -1,6 +1,6 @@
 # wecsph::sph — the weakly-compressible SPH solver, scene input, bodies, waves, probes, output.
-# Also holds what the ROM shares with it (device geometry, wave theory, input dictionary),
-# because data flows sph -> calibration -> rom and never back.
+# What the ROM shares with it (device geometry, wave theory, the input dictionary) is in
+# common/ (wecsph::common), the only wecsph library it depends on.
 file(GLOB_RECURSE WECSPH_SPH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 # version.cpp is regenerated at every build (not only at configure), so `wec --version` and the
 # provenance in run.h5 name the commit that was actually built.
@@ -16,7 +16,8 @@ add_dependencies(wecsph_sph wecsph_version_cpp)
 add_library(wecsph::sph ALIAS wecsph_sph)
 target_include_directories(wecsph_sph PUBLIC ${CMAKE_SOURCE_DIR})
 target_include_directories(wecsph_sph SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
-target_link_libraries(wecsph_sph PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus
+target_link_libraries(wecsph_sph PUBLIC wecsph::common Eigen3::Eigen OpenMP::OpenMP_CXX
+                                        tomlplusplus::tomlplusplus
                                         fmt::fmt spdlog::spdlog ${HDF5_C_LIBRARIES}
                                  PRIVATE wecsph_warnings)
 # The pair loop's vectorised pass takes square roots and computes terms it may then discard (a

@@ -19,6 +19,7 @@ function(wecsph_add_test_dir dir)
   gtest_discover_tests(test_${dir} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${dir} TIMEOUT ${timeout}
                        WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endfunction()
+wecsph_add_test_dir(common wecsph::common)
 wecsph_add_test_dir(sph wecsph::sph)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   add_test(NAME PairLoop.Avx2CodeStaysInItsFile
@@ -34,6 +35,14 @@ add_test(NAME Repository.NoFileNamesAPathBesideIt
          COMMAND bash ${CMAKE_SOURCE_DIR}/tools/check_standalone.sh --references
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(Repository.NoFileNamesAPathBesideIt PROPERTIES LABELS repository)
+# Each library includes only from those below it (common <- sph, rom <- calibration <- tools):
+# the ROM builds without the SPH solver; the second test proves the check refuses violations.
+add_test(NAME Repository.LibrariesIncludeOnlyBelowThem
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tools/check_layers.sh WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+add_test(NAME Repository.LayerCheckRefusesEachViolation
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tools/check_layers.sh --self-test)
+set_tests_properties(Repository.LibrariesIncludeOnlyBelowThem Repository.LayerCheckRefusesEachViolation
+                     PROPERTIES LABELS repository)
 wecsph_add_test_dir(rom wecsph::rom)
 wecsph_add_test_dir(calibration wecsph::calibration)
 # Long validation runs (convergence, fine resolutions): ctest -L validation.

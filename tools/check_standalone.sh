@@ -4,10 +4,10 @@
 #   bash tools/check_standalone.sh --references   # no tracked source, test, tool, scene or CMake file
 #                                                 # names a path outside the repository (ctest runs this)
 #   bash tools/check_standalone.sh                # git-clones HEAD into an empty temporary folder (no
-#                                                 # folder beside it), configures, builds wec, test_sph
-#                                                 # and test_rom, runs the four tests that used to read
-#                                                 # data beside the repository, and runs the main job's
-#                                                 # optimisation
+#                                                 # folder beside it), configures, builds wec,
+#                                                 # test_common, test_sph and test_rom, runs the four
+#                                                 # tests that used to read data beside the
+#                                                 # repository, and runs the main job's optimisation
 #   bash tools/check_standalone.sh --full         # the same clone, then the README's two commands
 #                                                 # (tools/run_tests.sh and tools/run_main.sh) in it
 #
@@ -54,7 +54,7 @@ fi
 jobs=${WECSPH_JOBS:-2}
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release > build.log 2>&1 || { cat build.log; exit 1; }
 if grep -q "CMake Warning" build.log; then cat build.log; echo "configure warned"; exit 1; fi
-nice -n 15 cmake --build build -j "$jobs" --target wec test_sph test_rom > build.log 2>&1 ||
+nice -n 15 cmake --build build -j "$jobs" --target wec test_common test_sph test_rom > build.log 2>&1 ||
   { tail -50 build.log; exit 1; }
 tests='PistonWavemaker.AmplitudesMatchTheSharedTable|WaveTheory.AgreesWithTheWavemakerTheoryTable'
 tests+='|HydrostaticsDeviceFiles.ShippedFilesAreWhatTheGeneratorWrites'

@@ -57,7 +57,7 @@ RHO, G, DEPTH = 1000.0, 9.81, 3.0
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CSV = os.path.join(ROOT, "data", "validation", "hemisphere_hulme1982_added_mass_damping.csv")
 
-# Device geometry: DeviceGeometry::wavestar_1to10() in sph/geometry/device_geometry.cpp.
+# Device geometry: DeviceGeometry::wavestar_1to10() in common/geometry/device_geometry.cpp.
 R = 0.5
 CYL_H = 0.72 - 0.5
 CENTRE = np.array([5.0, 0.0, 0.1])

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "common/waves/wave_theory.hpp"
 #include "sph/bodies/free_motion.hpp"
 #include "sph/bodies/hinge_motion.hpp"
 #include "sph/bodies/prescribed_motion.hpp"
@@ -13,7 +14,6 @@
 #include "sph/bodies/slider_motion.hpp"
 #include "sph/scene/scene_context.hpp"
 #include "sph/waves/piston_wavemaker.hpp"
-#include "sph/waves/wave_theory.hpp"
 
 namespace wec::sph {
 

@@ -7,8 +7,8 @@
 
 #include <Eigen/Dense>
 
+#include "common/input/parameter_dictionary.hpp"
 #include "sph/bodies/body_motion.hpp"
-#include "sph/input/parameter_dictionary.hpp"
 
 namespace wec::sph {
 

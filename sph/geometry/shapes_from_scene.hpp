@@ -5,8 +5,8 @@
 #include <optional>
 #include <string>
 
+#include "common/input/parameter_dictionary.hpp"
 #include "sph/geometry/shapes.hpp"
-#include "sph/input/parameter_dictionary.hpp"
 
 namespace wec::sph {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "common/input/parameter_dictionary.hpp"
 #include "sph/core/simulation.hpp"
-#include "sph/input/parameter_dictionary.hpp"
 #include "sph/probes/probe.hpp"
 
 namespace wec::sph {

@@ -6,8 +6,8 @@
 // [effects.damping_zone_upwave]: the same at the up-wave end, damping towards −x.
 #include <memory>
 
+#include "common/input/parameter_dictionary.hpp"
 #include "sph/core/particle_effect.hpp"
-#include "sph/input/parameter_dictionary.hpp"
 #include "sph/waves/damping_zone.hpp"
 
 namespace wec::sph {

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "sph/waves/piston_transfer.hpp"
-#include "sph/waves/wave_theory.hpp"
+#include "common/waves/piston_transfer.hpp"
+#include "common/waves/wave_theory.hpp"
 
 namespace wec::waves {
 

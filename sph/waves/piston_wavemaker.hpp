@@ -2,7 +2,7 @@
 // Piston wave maker: the paddle's prescribed displacement along x,
 //   X(t) = r(t) [ (S0/2) sin(ωt + δ) + X2 sin(2ωt + 2δ) ],
 // with the first-order stroke S0 and Madsen's (1971) second-order amplitude X2 from
-// sph/waves/piston_transfer, and a start-up ramp r(t) over a whole number of periods. Waves past
+// common/waves/piston_transfer, and a start-up ramp r(t) over a whole number of periods. Waves past
 // Miche's breaking limit are refused unless allow_breaking is set.
 #include <memory>
 

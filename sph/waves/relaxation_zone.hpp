@@ -14,8 +14,8 @@
 // r a cosine ramp over `ramp_time`.
 #include <span>
 
+#include "common/waves/wave_theory.hpp"
 #include "sph/bodies/motion_law.hpp"
-#include "sph/waves/wave_theory.hpp"
 
 namespace wec::sph {
 

@@ -7,8 +7,8 @@
 //   still_water_level (m, default 0), allow_breaking (default false: Miche's limit refused).
 #include <memory>
 
+#include "common/input/parameter_dictionary.hpp"
 #include "sph/core/particle_effect.hpp"
-#include "sph/input/parameter_dictionary.hpp"
 #include "sph/waves/relaxation_zone.hpp"
 
 namespace wec::sph {

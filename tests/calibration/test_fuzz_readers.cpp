@@ -49,8 +49,8 @@
 #endif
 
 #include "calibration/calibration_plan.hpp"
+#include "common/input/parameter_dictionary.hpp"
 #include "rom/device_file.hpp"
-#include "sph/input/parameter_dictionary.hpp"
 #include "sph/scene/scene.hpp"
 #include "tests/sph/wec_process.hpp"
 

@@ -9,7 +9,7 @@
 #include "calibration/calibration_plan.hpp"
 #include "calibration/run_store.hpp"
 #include "calibration/scene_edit.hpp"
-#include "sph/input/parameter_dictionary.hpp"
+#include "common/input/parameter_dictionary.hpp"
 #include "tests/sph/io/temp_dir.hpp"
 
 using namespace wec::calibration;

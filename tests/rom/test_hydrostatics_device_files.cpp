@@ -10,8 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/input/parameter_dictionary.hpp"
 #include "rom/hydrostatics.hpp"
-#include "sph/input/parameter_dictionary.hpp"
 
 using wec::geometry::DeviceGeometry;
 using wec::rom::Hydrostatics;

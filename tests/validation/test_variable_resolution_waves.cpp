@@ -10,8 +10,8 @@
 
 #include <fmt/format.h>
 
-#include "sph/input/parameter_dictionary.hpp"
-#include "sph/waves/wave_theory.hpp"
+#include "common/input/parameter_dictionary.hpp"
+#include "common/waves/wave_theory.hpp"
 #include "tests/sph/scene_run.hpp"
 #include "tests/sph/waves/wave_tank_criterion.hpp"
 

@@ -14,7 +14,7 @@
 // 2-core machine (load ~6; several minutes on an idle core). Measured results: docs/VALIDATION.md.
 #include <gtest/gtest.h>
 
-#include "sph/input/parameter_dictionary.hpp"
+#include "common/input/parameter_dictionary.hpp"
 #include "tests/sph/scene_run.hpp"
 #include "tests/sph/waves/wave_tank_criterion.hpp"
 

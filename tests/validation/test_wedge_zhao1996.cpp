@@ -21,7 +21,7 @@
 #include <sstream>
 #include <string>
 
-#include "sph/input/parameter_dictionary.hpp"
+#include "common/input/parameter_dictionary.hpp"
 #include "tests/sph/scene_run.hpp"
 
 using namespace wec::sph;

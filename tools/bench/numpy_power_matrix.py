@@ -7,7 +7,7 @@ Same inputs as wecsph: the device file's tables (I_a, B, |X| over omega, interpo
 |X| tapering to zero over one spacing outside the table), the inertia I, stiffness K and PTO lever
 r at theta_eq that `wec optimise --fidelity linear --out DIR` writes to DIR/optimum.json
 (linear_coefficients; numpy does not redo the hydrostatics), the JONSWAP components on the grid of
-sph/waves/wave_theory.cpp (omega_i = (i0 + i) d_omega, d_omega = 3.5 wp / n, a_i = sqrt(2 S d_omega),
+common/waves/wave_theory.cpp (omega_i = (i0 + i) d_omega, d_omega = 3.5 wp / n, a_i = sqrt(2 S d_omega),
 n = max(64, ceil(1.05 * 3.5 * (ramp + record))) for the same record), I_a and B at the largest
 component. Mean power P(C) = sum 1/2 C r^2 w^2 |X a|^2 / |K - w^2 (I + I_a) + i w (B + C r^2)|^2,
 maximised over log10 C by a golden-section search run on all sea states together (60

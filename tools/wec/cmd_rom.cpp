@@ -13,6 +13,7 @@
 
 #include <fmt/format.h>
 
+#include "common/input/parameter_dictionary.hpp"
 #include "rom/control.hpp"
 #include "rom/device_file.hpp"
 #include "rom/linear_theory.hpp"
@@ -20,7 +21,6 @@
 #include "rom/power.hpp"
 #include "rom/power_matrix.hpp"
 #include "rom/sweep.hpp"
-#include "sph/input/parameter_dictionary.hpp"
 #include "tools/wec/commands.hpp"
 #include "tools/wec/json.hpp"
 

@@ -12,7 +12,7 @@
 
 #include <fmt/format.h>
 
-#include "sph/input/parameter_dictionary.hpp"
+#include "common/input/parameter_dictionary.hpp"
 #include "sph/io/checkpoint.hpp"
 #include "sph/io/progress.hpp"
 #include "sph/io/run_writer.hpp"

@@ -7,9 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include "common/input/parameter_dictionary.hpp"
 #include "sph/bodies/pto.hpp"
 #include "sph/geometry/shapes.hpp"
-#include "sph/input/parameter_dictionary.hpp"
 #include "tests/sph/scene_run.hpp"
 
 using namespace wec::sph;

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sph/input/parameter_dictionary.hpp"
+#include "common/input/parameter_dictionary.hpp"
 #include "tests/sph/scene_run.hpp"
 
 using namespace wec::sph;

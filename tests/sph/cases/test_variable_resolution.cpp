@@ -10,7 +10,7 @@
 
 #include <fmt/format.h>
 
-#include "sph/input/parameter_dictionary.hpp"
+#include "common/input/parameter_dictionary.hpp"
 #include "tests/sph/scene_run.hpp"
 
 using namespace wec::sph;

@@ -5,10 +5,10 @@
 
 #include <cmath>
 
+#include "common/input/parameter_dictionary.hpp"
 #include "sph/core/mdbc.hpp"
 #include "sph/core/particles.hpp"
 #include "sph/geometry/ghost_node.hpp"
-#include "sph/input/parameter_dictionary.hpp"
 #include "sph/scene/scene.hpp"
 #include "tests/sph/scene_run.hpp"
 

@@ -7,8 +7,8 @@
 
 #include <gtest/gtest.h>
 
-#include "sph/waves/piston_transfer.hpp"
-#include "sph/waves/wave_theory.hpp"
+#include "common/waves/piston_transfer.hpp"
+#include "common/waves/wave_theory.hpp"
 
 using namespace wec::waves;
 

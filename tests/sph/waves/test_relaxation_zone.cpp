@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sph/input/parameter_dictionary.hpp"
+#include "common/input/parameter_dictionary.hpp"
 #include "sph/scene/scene_context.hpp"
 #include "sph/waves/relaxation_zone_effect.hpp"
 

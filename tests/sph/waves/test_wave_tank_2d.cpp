@@ -18,8 +18,8 @@
 //    exp(-max_rate * 10 m / (3 c_g)) = 0.5%.)
 #include <gtest/gtest.h>
 
-#include "sph/input/parameter_dictionary.hpp"
-#include "sph/waves/wave_theory.hpp"
+#include "common/input/parameter_dictionary.hpp"
+#include "common/waves/wave_theory.hpp"
 #include "tests/sph/scene_run.hpp"
 #include "tests/sph/waves/wave_tank_criterion.hpp"
 

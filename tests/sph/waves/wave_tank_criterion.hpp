@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "sph/waves/wave_theory.hpp"
+#include "common/waves/wave_theory.hpp"
 #include "tests/sph/scene_run.hpp"
 #include "tests/sph/waves/wave_analysis.hpp"
 

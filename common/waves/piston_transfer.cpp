@@ -1,11 +1,11 @@
-#include "sph/waves/piston_transfer.hpp"
+#include "common/waves/piston_transfer.hpp"
 
 #include <cmath>
 #include <numbers>
 
 #include <fmt/format.h>
 
-#include "sph/waves/wave_theory.hpp"
+#include "common/waves/wave_theory.hpp"
 
 namespace wec::waves {
 

@@ -1,4 +1,4 @@
-#include "sph/input/parameter_dictionary.hpp"
+#include "common/input/parameter_dictionary.hpp"
 
 #include <algorithm>
 #include <charconv>

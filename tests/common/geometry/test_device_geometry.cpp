@@ -1,4 +1,4 @@
-#include "sph/geometry/device_geometry.hpp"
+#include "common/geometry/device_geometry.hpp"
 
 #include <cmath>
 #include <numbers>

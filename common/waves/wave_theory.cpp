@@ -1,4 +1,4 @@
-#include "sph/waves/wave_theory.hpp"
+#include "common/waves/wave_theory.hpp"
 
 #include <cmath>
 #include <cstdint>

@@ -11,7 +11,7 @@
 
 #include <Eigen/Dense>
 
-#include "sph/input/parameter_dictionary.hpp"
+#include "common/input/parameter_dictionary.hpp"
 
 namespace wec::geometry {
 

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "sph/waves/piston_transfer.hpp"
+#include "common/waves/piston_transfer.hpp"
 
 namespace wec::waves {
 
