@@ -11,11 +11,11 @@
 
 namespace wec::rom {
 
-Simulation simulate(const PitchModel& model, const Schedule& s, const Tolerances& tol) {
+PitchRecord simulate(const PitchModel& model, const Schedule& s, const Tolerances& tol) {
   CvodeIntegrator cv(model, tol);
   const std::vector<double> y0 = model.initial_state();
   cv.start(0.0, y0);
-  Simulation out;
+  PitchRecord out;
   auto record = [&](double t) {
     const double* y = cv.state().data();
     out.series.t.push_back(t);
@@ -158,7 +158,7 @@ bool uses_frequency_domain(const Device& device, const Fidelity& f, bool time_do
 }
 
 namespace {
-ControlResponse regular_response(const Simulation& s, double theta_eq) {
+ControlResponse regular_response(const PitchRecord& s, double theta_eq) {
   ControlResponse r;
   r.runaway = s.runaway;
   r.mean_power = s.mean_power;
@@ -170,7 +170,7 @@ ControlResponse regular_response(const Simulation& s, double theta_eq) {
   return r;
 }
 
-ControlResponse irregular_response(const Simulation& s) {
+ControlResponse irregular_response(const PitchRecord& s) {
   ControlResponse r;
   r.runaway = s.runaway;
   r.mean_power = s.mean_power;
@@ -216,11 +216,11 @@ Schedule RegularPowerProblem::schedule(double C) const {
   return s;
 }
 
-Simulation RegularPowerProblem::run(double C) const {
+PitchRecord RegularPowerProblem::run(double C) const {
   return run(Control{C, device_.pto.stiffness});
 }
 
-Simulation RegularPowerProblem::run(const Control& u) const {
+PitchRecord RegularPowerProblem::run(const Control& u) const {
   ++evaluations_;
   PitchModel& m = *model_;
   m.set_damping(u.C);
@@ -318,11 +318,11 @@ const PitchModel& IrregularPowerProblem::model() const {
   return *model_;
 }
 
-Simulation IrregularPowerProblem::run(double C) const {
+PitchRecord IrregularPowerProblem::run(double C) const {
   return run(Control{C, device_.pto.stiffness});
 }
 
-Simulation IrregularPowerProblem::run(const Control& u) const {
+PitchRecord IrregularPowerProblem::run(const Control& u) const {
   model();
   ++evaluations_;
   model_->set_damping(u.C);

@@ -30,7 +30,9 @@ struct TimeSeries {
   std::vector<double> t, theta, omega, eta, excitation, power;
 };
 
-struct Simulation {
+// One time-domain run of the pitch equation: its power balance, response statistics and series
+// (not `Simulation`, which names the SPH solver's class).
+struct PitchRecord {
   double mean_power = 0;        // absorbed by the PTO, W
   double excitation_power = 0;  // work done by the waves (excitation + nonlinear FK), W
   double radiated_power = 0;    // W
@@ -50,7 +52,7 @@ struct Simulation {
   TimeSeries series;
 };
 
-Simulation simulate(const PitchModel& model, const Schedule& schedule, const Tolerances& tol);
+PitchRecord simulate(const PitchModel& model, const Schedule& schedule, const Tolerances& tol);
 
 struct CaptureWidth {
   double incident_deep;    // W/m, ρ g² H² T / (32π)
@@ -92,8 +94,8 @@ class RegularPowerProblem {
                       const RegularOptions& options = {},
                       std::shared_ptr<const RadiationStateSpace> memory = nullptr);
   // Time-domain integration (whatever the level), with the device file's PTO spring or u's.
-  Simulation run(double C) const;
-  Simulation run(const Control& u) const;
+  PitchRecord run(double C) const;
+  PitchRecord run(const Control& u) const;
   Schedule schedule(double C) const;  // the transient grows as C (the damping) falls
   // One evaluation at the problem's level: frequency domain where it applies, else run(u).
   ControlResponse evaluate(const Control& u) const;
@@ -158,8 +160,8 @@ class IrregularPowerProblem {
                                                           double Tp, const IrregularOptions& o);
   // Time-domain integration over the record (the model is built, and the excitation
   // tabulated, on the first call).
-  Simulation run(double C) const;
-  Simulation run(const Control& u) const;
+  PitchRecord run(double C) const;
+  PitchRecord run(const Control& u) const;
   ControlResponse evaluate(const Control& u) const;  // frequency domain where it applies
   double power(double C) const { return evaluate({C, device_.pto.stiffness}).mean_power; }
   bool frequency_domain() const { return frequency_domain_; }

@@ -205,7 +205,7 @@ TEST(Control, ARunawayFloatStopsTheIntegration) {
   const Device d =
       read_device_file(std::string(WECSPH_SOURCE_DIR) + "/cases/wavestar_1to10.linear-theory.toml");
   const RegularPowerProblem p(d, Fidelity::parse("nonlinear-hydrostatics"), 0.25, 2.8);
-  const Simulation s = p.run(Control{6450, -14780});
+  const PitchRecord s = p.run(Control{6450, -14780});
   EXPECT_TRUE(s.runaway);
   const ControlResponse r = p.evaluate(Control{6450, -14780});
   EXPECT_TRUE(r.runaway);

@@ -16,7 +16,7 @@ TEST_P(EnergyBalance, ExcitationEqualsAbsorbedPlusRadiatedPlusViscous) {
   d.hydro.quadratic_damping = 400.0;  // N·m·s²/rad²: a visible viscous share
   const RegularPowerProblem p(d, Fidelity::parse(GetParam()), 0.25, 2.8);
   for (double C : {2e3, 6e3, 3e4}) {
-    const Simulation s = p.run(C);
+    const PitchRecord s = p.run(C);
     const double out = s.mean_power + s.radiated_power + s.viscous_power;
     EXPECT_GT(s.mean_power, 0);
     EXPECT_GT(s.radiated_power, 0);

@@ -25,7 +25,7 @@ TEST(FrequencyDomain, RegularMatchesTheTimeDomainOverCAndT) {
     for (double f : {0.2, 1.0, 5.0}) {
       const Control u{f * C0, 0.0};
       const ControlResponse fd = p.evaluate(u);
-      const Simulation td = p.run(u);
+      const PitchRecord td = p.run(u);
       EXPECT_NEAR(fd.mean_power / td.mean_power, 1.0, 0.005) << "T " << T << " C " << u.C;
       std::printf("regular T %g C %.4g: P fd/td - 1 = %.2e\n", T, u.C,
                   fd.mean_power / td.mean_power - 1);
@@ -54,7 +54,7 @@ TEST(FrequencyDomain, RegularWithAPtoSpringMatchesTheTimeDomain) {
     for (double fc : {1.0, 3.0}) {
       const Control u{fc * ro.C, fk * ro.K_pto};
       const ControlResponse fd = p.evaluate(u);
-      const Simulation td = p.run(u);
+      const PitchRecord td = p.run(u);
       EXPECT_NEAR(fd.mean_power / td.mean_power, 1.0, 0.005) << fc << " " << fk;
       EXPECT_GT(fd.supplied_power, 0.0);
       EXPECT_NEAR(fd.supplied_power / td.supplied_power, 1.0, 0.01) << fc << " " << fk;
@@ -82,7 +82,7 @@ TEST(FrequencyDomain, JonswapSeaMatchesTheTimeDomainOverC) {
   for (const Control u : {Control{0.3 * C0, 0}, Control{C0, 0}, Control{3 * C0, 0},
                           Control{2 * ro.C, 0.5 * ro.K_pto}}) {
     const ControlResponse fd = p.evaluate(u);
-    const Simulation td = p.run(u);
+    const PitchRecord td = p.run(u);
     EXPECT_NEAR(fd.mean_power / td.mean_power, 1.0, 0.005) << u.C << " " << u.K_pto;
     std::printf(
         "JONSWAP C %.4g K_pto %.4g: P fd/td - 1 = %.2e, 2 sigma pitch %.2e, supplied %.2e\n", u.C,

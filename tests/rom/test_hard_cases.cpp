@@ -10,7 +10,7 @@
 namespace wec::rom {
 namespace {
 
-void expect_finite(const Simulation& s) {
+void expect_finite(const PitchRecord& s) {
   EXPECT_TRUE(std::isfinite(s.mean_power));
   EXPECT_TRUE(std::isfinite(s.excitation_power));
   EXPECT_TRUE(std::isfinite(s.theta_min));
@@ -21,7 +21,7 @@ const Fidelity kFull = Fidelity::parse("nonlinear-hydrostatics+radiation-memory"
 
 TEST(HardCases, ZeroDampingAbsorbsNothing) {
   const RegularPowerProblem p(testing::synthetic_device(), kFull, 0.25, 2.8);
-  const Simulation s = p.run(0.0);
+  const PitchRecord s = p.run(0.0);
   expect_finite(s);
   EXPECT_EQ(s.mean_power, 0.0);
   EXPECT_GT(s.theta_max - s.theta_min, 0.01);  // it still moves
@@ -29,7 +29,7 @@ TEST(HardCases, ZeroDampingAbsorbsNothing) {
 
 TEST(HardCases, HugeDampingIsStiffButFinite) {
   const RegularPowerProblem p(testing::synthetic_device(), kFull, 0.25, 2.8);
-  const Simulation s = p.run(1e9);
+  const PitchRecord s = p.run(1e9);
   expect_finite(s);
   EXPECT_GE(s.mean_power, 0.0);
   EXPECT_LT(s.mean_power, 1e-2 * p.run(6e3).mean_power);  // the float is locked
@@ -43,7 +43,7 @@ TEST(HardCases, SteepWaveLiftsTheFloatOutOfTheWater) {
   for (const char* f :
        {"nonlinear-hydrostatics", "nonlinear-hydrostatics+nonlinear-froude-krylov"}) {
     const RegularPowerProblem p(d, Fidelity::parse(f), 1.4, 2.8, o);
-    const Simulation s = p.run(500.0);
+    const PitchRecord s = p.run(500.0);
     expect_finite(s);
     // at the highest pose the float is clear of the still-water plane
     const Hydrostatics hs(d.geometry, d.water.density, d.water.gravity);
@@ -54,7 +54,7 @@ TEST(HardCases, SteepWaveLiftsTheFloatOutOfTheWater) {
 TEST(HardCases, EndStopsHitEveryPeriod) {
   Device d = testing::synthetic_device();
   const RegularPowerProblem free(d, kFull, 0.25, 2.8);
-  const Simulation sf = free.run(2000.0);
+  const PitchRecord sf = free.run(2000.0);
   // stops at a third of the free swing about the mean
   const double mid = 0.5 * (sf.theta_max + sf.theta_min),
                half = 0.5 * (sf.theta_max - sf.theta_min);
@@ -62,7 +62,7 @@ TEST(HardCases, EndStopsHitEveryPeriod) {
   RegularOptions o;
   o.record = true;
   const RegularPowerProblem p(d, kFull, 0.25, 2.8, o);
-  const Simulation s = p.run(2000.0);
+  const PitchRecord s = p.run(2000.0);
   expect_finite(s);
   // every period of the window goes past both stops (an elastic stop may bounce the float
   // more than once per period)

@@ -20,7 +20,7 @@ TEST(Irregular, RealisedSpectrumHasTheTargetHs) {
     o.record_periods = 200;
     o.samples_per_period = 20;
     const IrregularPowerProblem p(d, Fidelity::parse("linear"), 0.2, 2.5, o);
-    const Simulation s = p.run(5000);
+    const PitchRecord s = p.run(5000);
     double sum = 0, sum2 = 0;
     long n = 0;
     for (std::size_t i = 0; i < s.series.t.size(); ++i) {

@@ -36,7 +36,7 @@ TEST_P(LinearClosedForm, ResponseAmplitudeAndPhase) {
   for (double f : {0.3, 1.0, 3.0}) {
     const double C = f * linear_optimal_damping(lc);
     const LinearResponse exact = linear_response(lc, 0.5 * H, C);
-    const Simulation s = p.run(C);
+    const PitchRecord s = p.run(C);
     EXPECT_NEAR(s.amplitude / exact.amplitude, 1.0, 0.005) << "C = " << C;
     // phase within 0.5% of a cycle... and, stricter, of the phase itself
     EXPECT_LT(phase_error(s.phase, exact.phase), 0.005 * std::abs(exact.phase)) << "C = " << C;
@@ -105,7 +105,7 @@ TEST(LinearTheory, AddedStiffnessIsASpringAboutEquilibriumAtEveryLevel) {
   EXPECT_NEAR(p.linear().stiffness, 1.6 * K, 1e-9 * K);
   const double C = linear_optimal_damping(p.linear());
   const LinearResponse exact = linear_response(p.linear(), 0.5 * H, C);
-  const Simulation s = p.run(C);
+  const PitchRecord s = p.run(C);
   EXPECT_NEAR(s.mean_power / exact.power, 1.0, 0.005);
   // without ΔK the optimum is elsewhere: the test above is not blind to it
   Device plain = d;
