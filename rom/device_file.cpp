@@ -50,6 +50,7 @@ Device Device::scaled(double s) const {
   d.hydro.added_stiffness *= std::pow(s, 4);
   d.pto.stiffness *= std::pow(s, 4);
   d.pto.end_stop_stiffness *= std::pow(s, 4);
+  d.pto.end_stop_damping *= std::pow(s, 4.5);
   const bool rotary = d.pto.kind == PtoKind::Rotary;  // limits: N·m ×s⁴ and rad, else N ×s³, m ×s
   if (d.pto.max_force) *d.pto.max_force *= std::pow(s, rotary ? 4 : 3);
   if (d.pto.max_stroke && !rotary) *d.pto.max_stroke *= s;
@@ -97,6 +98,7 @@ PtoSpec read_pto(const Section& s) {
     p.end_stops = std::array<double, 2>{(*stops)[0], (*stops)[1]};
   }
   p.end_stop_stiffness = s.number("end_stop_stiffness", 0.0, Range::non_negative());
+  p.end_stop_damping = s.number("end_stop_damping", 0.0, Range::non_negative());
   if (s.has("max_force")) p.max_force = s.number("max_force", Range::positive());
   if (s.has("max_stroke")) p.max_stroke = s.number("max_stroke", Range::positive());
   return p;

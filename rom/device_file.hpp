@@ -27,6 +27,7 @@ struct PtoSpec {
   double stiffness = 0.0;          // N·m/rad about the equilibrium angle
   std::optional<std::array<double, 2>> end_stops;  // [θmin, θmax], rad, absolute θ
   double end_stop_stiffness = 0.0;                 // N·m/rad beyond a stop; 0 = automatic
+  double end_stop_damping = 0.0;                   // N·m·s/rad beyond a stop (0: elastic)
   // limits the optimiser respects (rom/control.hpp); the end stops limit the pitch excursion
   std::optional<double> max_force;   // N on the cylinder (rotary: N·m)
   std::optional<double> max_stroke;  // m about θ_eq (rotary: rad)

@@ -75,7 +75,7 @@ Moments PitchModel::moments(double t, const double* y) const {
   m.viscous = device_.hydro.quadratic_damping * w * std::abs(w);
   m.pto_damping = pto_.rotational_damping(theta, C_) * w;
   m.pto_spring = pto_.spring_moment(theta);
-  m.end_stop = pto_.end_stop_moment(theta);
+  m.end_stop = pto_.end_stop_moment(theta, w);
   return m;
 }
 

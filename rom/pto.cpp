@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "common/pto/end_stop.hpp"
+
 namespace wec::rom {
 
 Pto::Pto(const PtoSpec& spec, const geometry::DeviceGeometry& geometry, double theta_eq,
@@ -29,12 +31,10 @@ double Pto::force(double theta, double theta_dot, double C) const {
   return C * r * theta_dot + spec_.stiffness * (theta - theta_eq_) / r;
 }
 
-double Pto::end_stop_moment(double theta) const {
+double Pto::end_stop_moment(double theta, double theta_dot) const {
   if (!spec_.end_stops) return 0.0;
-  const auto [lo, hi] = *spec_.end_stops;
-  if (theta > hi) return -stop_k_ * (theta - hi);
-  if (theta < lo) return -stop_k_ * (theta - lo);
-  return 0.0;
+  return pto::end_stop_moment({*spec_.end_stops, stop_k_, spec_.end_stop_damping}, theta,
+                              theta_dot);
 }
 
 }  // namespace wec::rom

@@ -2,7 +2,7 @@
 // Power take-off: a linear damper on the cylinder velocity (seed Eqs. 6–8), F = −C v_r with
 // v_r = r(θ) θ' and r = dX_c/dθ from the attachment points, so the moment is −C r(θ)² θ' and the
 // absorbed power C r² θ'²; or a rotary damper (M = −C θ', C in N·m·s/rad). Optional spring about
-// θ_eq and elastic end stops.
+// θ_eq and spring-damper end stops.
 #include "rom/device_file.hpp"
 
 namespace wec::rom {
@@ -27,7 +27,8 @@ class Pto {
   // Force of the PTO on the cylinder, N: C v_r + K_pto (θ − θ_eq) / r(θ) (damper plus the
   // spring's moment carried by the cylinder); rotary: the moment C θ' + K_pto (θ − θ_eq), N·m.
   double force(double theta, double theta_dot, double C) const;
-  double end_stop_moment(double theta) const;  // 0 between the stops
+  // The end stops' moment (common/pto/end_stop.hpp, the SPH hinge's law), N·m; 0 between them.
+  double end_stop_moment(double theta, double theta_dot) const;
   bool has_end_stops() const { return spec_.end_stops.has_value(); }
   double end_stop_stiffness() const { return stop_k_; }
   const PtoSpec& spec() const { return spec_; }

@@ -37,18 +37,19 @@ double HingeMotion::axis_moment(const Load& fluid) const {
 
 void HingeMotion::predict(double /*t*/, double dt, const Load& fluid) {
   const double tau = 0.5 * dt;
-  const double m_e = axis_moment(fluid) + gravity_moment(theta_) + pto_.spring_moment(theta_);
+  const double m_e = axis_moment(fluid) + gravity_moment(theta_) + pto_.spring_moment(theta_) +
+                     pto_.end_stop_moment(theta_, omega_);
   stage_theta_ = theta_ + tau * omega_;
   stage_omega_ =
       damped_rate_update(omega_, tau, m_e / inertia_, pto_.rotational_damping(theta_) / inertia_);
-  pto_.apply_end_stops(stage_theta_, stage_omega_);
 }
 
 void HingeMotion::correct(double /*t*/, double dt, const Load& fluid) {
   // loads of the mid stage; the damper exponentially over the whole step
   m_fluid_ = axis_moment(fluid);
   m_gravity_ = gravity_moment(stage_theta_);
-  const double m_e = m_fluid_ + m_gravity_ + pto_.spring_moment(stage_theta_);
+  const double m_e = m_fluid_ + m_gravity_ + pto_.spring_moment(stage_theta_) +
+                     pto_.end_stop_moment(stage_theta_, stage_omega_);
   const double c = pto_.rotational_damping(stage_theta_);
   double w1 = damped_rate_update(omega_, dt, m_e / inertia_, c / inertia_);
   // the damper moment this update actually applied, and its work over the step
@@ -56,7 +57,6 @@ void HingeMotion::correct(double /*t*/, double dt, const Load& fluid) {
   double th1 = theta_ + 0.5 * dt * (omega_ + w1);
   pto_energy_ -= m_pto_ * (th1 - theta_);
   accel_ = (w1 - omega_) / dt;
-  pto_.apply_end_stops(th1, w1);
   theta_ = stage_theta_ = th1;
   omega_ = stage_omega_ = w1;
 }

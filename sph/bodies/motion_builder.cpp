@@ -164,7 +164,10 @@ PtoSpec pto_spec(const std::optional<Section>& s, int dim) {
   if (auto stops = s->numbers_if("end_stops", 2)) {
     if (!((*stops)[0] < (*stops)[1]))
       s->fail("end_stops", "needs [theta_min, theta_max], min < max");
-    p.end_stops = std::make_pair((*stops)[0], (*stops)[1]);
+    // required: the ROM's automatic value (100 x the hydrostatic stiffness) is not known here
+    p.end_stops = pto::EndStops{{(*stops)[0], (*stops)[1]},
+                                s->number("end_stop_stiffness", Range::positive()),
+                                s->number("end_stop_damping", 0.0, Range::non_negative())};
   }
   return p;
 }

@@ -12,8 +12,14 @@ Pto::Pto(const PtoSpec& spec, const Eigen::Vector3d& hinge, const Eigen::Vector3
     throw MotionError("pto: damping C must be finite and not negative");
   if (!(spec.stiffness >= 0.0) || !std::isfinite(spec.stiffness))
     throw MotionError("pto: stiffness must be finite and not negative");
-  if (spec.end_stops && !(spec.end_stops->first < spec.end_stops->second))
-    throw MotionError("pto: end stops need theta_min < theta_max");
+  if (spec.end_stops) {
+    const pto::EndStops& e = *spec.end_stops;
+    if (!(e.theta[0] < e.theta[1])) throw MotionError("pto: end stops need theta_min < theta_max");
+    if (!(e.stiffness > 0.0) || !std::isfinite(e.stiffness))
+      throw MotionError("pto: end-stop stiffness must be finite and positive");
+    if (!(e.damping >= 0.0) || !std::isfinite(e.damping))
+      throw MotionError("pto: end-stop damping must be finite and not negative");
+  }
   if (linear() && (spec.arm_point - spec.support).norm() <= 0.0)
     throw MotionError("pto: the cylinder's support and arm points coincide");
 }
@@ -64,20 +70,8 @@ double Pto::spring_moment(double theta) const {
   return -spec_.stiffness * (theta - spec_.stiffness_angle);
 }
 
-bool Pto::apply_end_stops(double& theta, double& omega) const {
-  if (!spec_.end_stops) return false;
-  const auto [lo, hi] = *spec_.end_stops;
-  if (theta < lo) {
-    theta = lo;
-    omega = std::max(omega, 0.0);
-    return true;
-  }
-  if (theta > hi) {
-    theta = hi;
-    omega = std::min(omega, 0.0);
-    return true;
-  }
-  return false;
+double Pto::end_stop_moment(double theta, double omega) const {
+  return spec_.end_stops ? pto::end_stop_moment(*spec_.end_stops, theta, omega) : 0.0;
 }
 
 double time_integral(const std::vector<double>& time, const std::vector<double>& value) {

@@ -1,12 +1,14 @@
 #pragma once
 // Power take-off on a hinge (seed Eqs. 6-8): a linear damper along the cylinder between a point
 // on the support and a point on the arm, F = −C v_r with v_r = dX_c/dt = X_c'(θ) θ'; or a rotary
-// damper M = −C θ'. Optional linear rotational stiffness and end stops.
+// damper M = −C θ'. Optional linear rotational stiffness and end stops (the spring-damper law of
+// common/pto/end_stop.hpp, the ROM's too).
 #include <optional>
-#include <utility>
 #include <vector>
 
 #include <Eigen/Dense>
+
+#include "common/pto/end_stop.hpp"
 
 namespace wec::sph {
 
@@ -16,9 +18,9 @@ struct PtoSpec {
   double damping = 0.0;  // C: N·s/m (linear) or N·m·s/rad (rotary); per metre of width in 2D
   Eigen::Vector3d support = Eigen::Vector3d::Zero();    // linear: fixed cylinder end
   Eigen::Vector3d arm_point = Eigen::Vector3d::Zero();  // linear: arm end at θ = 0
-  double stiffness = 0.0;        // N·m/rad: M = −K (θ − stiffness_angle)
-  double stiffness_angle = 0.0;  // rad
-  std::optional<std::pair<double, double>> end_stops;  // [θmin, θmax], rad
+  double stiffness = 0.0;                  // N·m/rad: M = −K (θ − stiffness_angle)
+  double stiffness_angle = 0.0;            // rad
+  std::optional<pto::EndStops> end_stops;  // [θmin, θmax] rad, stiffness, damping
 };
 
 class Pto {
@@ -37,8 +39,8 @@ class Pto {
   double force(double theta, double omega) const;
   double power(double theta, double omega) const;
   double spring_moment(double theta) const;
-  // Clamp θ into the end stops; an outward rate is zeroed (an inelastic stop). True if it hit.
-  bool apply_end_stops(double& theta, double& omega) const;
+  // Moment of the end stops about the axis, N·m (0 between them or without stops).
+  double end_stop_moment(double theta, double omega) const;
 
  private:
   Eigen::Vector3d arm_point(double theta) const;

@@ -161,9 +161,13 @@ TEST(HardCases, FloatInTheExtremeWaveStaysStableAndIsUnloaded2D) {
 // wave's troughs leave it fully out of the water and its crests slam it back in (measured: out of
 // the water at 3.52-4.16 s and 5.74-5.88 s; at dp = 0.1 m the wave reaching the float is 0.41 m
 // high, not 0.68 m, so not every trough clears it: since the float is filled at theta = 0 and
-// turned to the stop, one spell of 0.48 s, then the slam).
+// turned to the stop, one spell of 0.52 s, then the slam; 0.48 s with the former inelastic clamp).
 TEST(HardCases, FloatOnItsEndStopLeavesAndReentersTheExtremeWave2D) {
-  auto d = extreme_wave_in_the_ci_tank("\n[bodies.pto]\nkind = \"none\"\nend_stops = [0.2, 1.0]\n");
+  // a stiff, critically damped stop (I about the hinge 1411 kg m^2/m without the fluid's added
+  // inertia: k = 1e6 N m/rad lets its weight sink it a few mrad, c = 2 sqrt(k I))
+  auto d = extreme_wave_in_the_ci_tank(
+      "\n[bodies.pto]\nkind = \"none\"\nend_stops = [0.2, 1.0]\nend_stop_stiffness = 1e6\n"
+      "end_stop_damping = 7.5e4\n");
   d->set("bodies.float.hinge.theta0=0.2");
   Health health;
   const auto s = run_extreme_wave(*d, health);

@@ -124,26 +124,43 @@ TEST(HingeMotion, HugeDampingStaysStableAndNearlyFixed) {
   EXPECT_LT(std::abs(h.theta()), 1e-3);
 }
 
-TEST(HingeMotion, EndStopsBoundTheAngle) {
+TEST(HingeMotion, ElasticEndStopsBoundTheAngleAndKeepTheRate) {
+  // no gravity: the arm turns at 3 rad/s between the stops and bounces off each; an elastic stop
+  // (c = 0) of stiffness k returns it at the rate it came, after penetrating by ω sqrt(I/k)
   HingeSpec s;
-  s.mass = body(5.0, Vector3d(0, 0, -1), 0.2);
+  s.mass = body(5.0, Vector3d(0, 0, -1), 0.2);  // I = 5.2
+  s.gravity.setZero();
   s.omega0 = 3.0;
   s.pto.kind = PtoSpec::Kind::Rotary;
-  s.pto.end_stops = std::make_pair(-0.2, 0.25);
+  const double k = 5e4, overshoot = 3.0 * std::sqrt(5.2 / k);
+  s.pto.end_stops = wec::pto::EndStops{{-0.2, 0.25}, k, 0.0};
   HingeMotion h(s);
-  double lo = 0, hi = 0;
+  double lo = 0, hi = 0, rate_error = 0;
+  int bounces = 0;
+  double last = 3.0;
   drive(h, no_load, 0.0, 1e-3, 3000, [&](double) {
     lo = std::min(lo, h.theta());
     hi = std::max(hi, h.theta());
+    if (h.theta() > -0.2 && h.theta() < 0.25) {
+      rate_error = std::max(rate_error, std::abs(std::abs(h.omega()) - 3.0));
+      if (h.omega() * last < 0) ++bounces;
+      last = h.omega();
+    }
   });
-  EXPECT_DOUBLE_EQ(hi, 0.25);
-  EXPECT_GE(lo, -0.2);
-  EXPECT_THROW(HingeMotion([&] {
-                 auto bad = s;
-                 bad.pto.end_stops = std::make_pair(0.3, 0.1);
-                 return bad;
-               }()),
-               MotionError);
+  std::printf("elastic stops: %d bounces, overshoot %.5f / %.5f rad, worst rate error %.2e\n",
+              bounces, hi - 0.25, overshoot, rate_error);
+  EXPECT_GE(bounces, 15);  // 3 s at 3 rad/s across 0.45 rad
+  EXPECT_NEAR(hi - 0.25, overshoot, 0.02 * overshoot);
+  EXPECT_NEAR(-0.2 - lo, overshoot, 0.02 * overshoot);
+  EXPECT_LT(rate_error, 1e-3 * 3.0);
+  for (const auto& [stops, why] :
+       {std::pair{wec::pto::EndStops{{0.3, 0.1}, k, 0.0}, "min > max"},
+        std::pair{wec::pto::EndStops{{-0.2, 0.25}, 0.0, 0.0}, "no stiffness"},
+        std::pair{wec::pto::EndStops{{-0.2, 0.25}, k, -1.0}, "negative damping"}}) {
+    auto bad = s;
+    bad.pto.end_stops = stops;
+    EXPECT_THROW(HingeMotion{bad}, MotionError) << why;
+  }
 }
 
 TEST(HingeMotion, FluidMomentAboutTheAxisAndCheckpoint) {
