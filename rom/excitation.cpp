@@ -71,14 +71,14 @@ std::vector<double> sample(const std::vector<Harmonic>& hs, std::size_t n, doubl
 
 }  // namespace
 
-void Excitation::tabulate(double t_end, double dt) {
+void Excitation::tabulate(double t_end, double dt, bool elevation) {
   const auto n = static_cast<std::size_t>(std::ceil(t_end / dt)) + 3;
   moment_table_ = UniformTable(0.0, dt, sample(moment_, n, dt));
-  elevation_table_ = UniformTable(0.0, dt, sample(elevation_, n, dt));
+  elevation_table_ = elevation ? UniformTable(0.0, dt, sample(elevation_, n, dt)) : UniformTable();
   for (std::size_t i = 0; i < n; ++i) {
     const double r = ramp_.value(dt * static_cast<double>(i));
     moment_table_.values()[i] *= r;
-    elevation_table_.values()[i] *= r;
+    if (elevation) elevation_table_.values()[i] *= r;
   }
 }
 

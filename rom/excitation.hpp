@@ -33,7 +33,11 @@ class Excitation {
   // Replaces the sums by cubic interpolation on a uniform grid over [0, t_end] (a sea of
   // hundreds of components is then as cheap as one); dt should resolve the highest ω well
   // (ω_max dt <= 0.2 keeps the interpolation error below 1e-5 of each component).
-  void tabulate(double t_end, double dt);
+  // The elevation is tabulated too when asked (the nonlinear Froude–Krylov level and recorded
+  // series need it; without a table it is the direct sum).
+  void tabulate(double t_end, double dt, bool elevation = true);
+  bool tabulated() const { return !moment_table_.empty(); }
+  bool elevation_tabulated() const { return !elevation_table_.empty(); }
   // The same excitation for a wave f times higher (a linear transfer function: every amplitude,
   // and any table, times f).
   Excitation scaled(double f) const;

@@ -17,9 +17,12 @@ PitchModel::PitchModel(const Device& device, const Fidelity& fidelity, Excitatio
       pto_(device.pto, device.geometry, theta_eq_, !fidelity.nonlinear_hydrostatics, K_) {
   if (fidelity_.nonlinear_hydrostatics) {
     // the exact moment costs microseconds (slice integrals when the water line crosses the
-    // cylinder): tabulate it over θ_eq ± 0.8 rad at 5e-4 rad, where the interpolation error is
-    // far below the nonlinearity the model is there to capture (tests: → linear as H → 0)
-    const double span = 0.8, dtheta = 5e-4;
+    // cylinder): tabulate it over θ_eq ± kPitchTableSpan at 5e-4 rad, where the interpolation
+    // error is far below the nonlinearity the model is there to capture (tests: → linear as
+    // H → 0; the table against the exact moment). The span covers the whole half turn a
+    // simulation may reach before it stops as a runaway: heavy seas at light damping swing the
+    // float past ±0.8 rad, where the exact call made a step ~10x dearer.
+    const double span = kPitchTableSpan, dtheta = 5e-4;
     const auto n = static_cast<std::size_t>(2 * span / dtheta) + 1;
     std::vector<double> v(n);
     for (std::size_t i = 0; i < n; ++i)
@@ -118,6 +121,16 @@ double PitchModel::atol_scale(std::size_t i) const {
     return (i - 2) % 2 == 0 ? 1.0 / (s.omega * s.omega) : 1.0 / s.omega;
   }
   return 1e9;
+}
+
+double PitchModel::fastest_rate() const {
+  const double b = (fidelity_.radiation_memory ? 0.0 : constant_.damping) +
+                   pto_.rotational_damping(theta_eq_, std::abs(C_));
+  double rate = b / inertia_ + std::sqrt(std::abs(K_ + pto_.spec().stiffness) / inertia_);
+  if (pto_.has_end_stops()) rate += std::sqrt(pto_.end_stop_stiffness() / inertia_);
+  if (fidelity_.radiation_memory)
+    for (const auto& s : memory_->sections) rate = std::max(rate, s.omega * (1 + s.zeta));
+  return rate;
 }
 
 double PitchModel::absorbed_power(const double* y) const {

@@ -50,6 +50,7 @@ class PitchModel : public OdeSystem {
 
   std::size_t size() const override { return dynamic_states_ + kAccumulators; }
   bool rhs(double t, const double* y, double* dydt) const override;
+  std::size_t quadratures() const override { return kAccumulators; }
   double atol_scale(std::size_t i) const override;
 
   std::vector<double> initial_state() const;  // at rest at θ_eq, accumulators zero
@@ -63,6 +64,10 @@ class PitchModel : public OdeSystem {
   double still_water_moment(double theta) const;  // M_hs(θ, 0) − ΔK (θ − θ_eq), tabulated
   double hydrostatic_stiffness() const { return K_; }  // at θ_eq, the added stiffness ΔK included
   double total_inertia() const { return inertia_; }
+  // An estimate of the largest |eigenvalue| of the dynamics at θ_eq, 1/s: the decay rate of the
+  // linear damping (B + C r²)/I plus the hydrostatic (and end-stop, radiation-memory section)
+  // natural frequencies; it chooses between the explicit and the BDF integrator (stiffness).
+  double fastest_rate() const;
   const Fidelity& fidelity() const { return fidelity_; }
   const Excitation& excitation() const { return excitation_; }
   const Pto& pto() const { return pto_; }

@@ -8,16 +8,27 @@
 
 #include "common/input/parameter_dictionary.hpp"
 #include "rom/frequency_domain.hpp"
+#include "rom/runge_kutta.hpp"
 
 namespace wec::rom {
 
-PitchRecord simulate(const PitchModel& model, const Schedule& s, const Tolerances& tol) {
-  CvodeIntegrator cv(model, tol);
+namespace {
+// to t, not past stop (the window's start, then its end): the explicit integrator lands on stop
+// and interpolates the samples between its steps; CVODE interpolates both, as before
+void advance(CvodeIntegrator& cv, double t, double /*stop*/) {
+  cv.advance(t);
+}
+void advance(RungeKuttaIntegrator& rk, double t, double stop) {
+  rk.advance(t, stop);
+}
+
+template <class Integrator>
+PitchRecord integrate(const PitchModel& model, const Schedule& s, Integrator& cv) {
   const std::vector<double> y0 = model.initial_state();
   cv.start(0.0, y0);
   PitchRecord out;
   auto record = [&](double t) {
-    const double* y = cv.state().data();
+    const double* y = cv.dynamic_state().data();
     out.series.t.push_back(t);
     out.series.theta.push_back(y[0]);
     out.series.omega.push_back(y[1]);
@@ -41,19 +52,19 @@ PitchRecord simulate(const PitchModel& model, const Schedule& s, const Tolerance
     double next = std::min(s.t_end, static_cast<double>(i) * dt);
     if (!started && next >= s.average_from) {
       // stop exactly at the window start
-      cv.advance(s.average_from);
+      advance(cv, s.average_from, s.average_from);
       at_start.assign(cv.state().begin(), cv.state().end());
       started = true;
     }
-    cv.advance(next);
+    advance(cv, next, started ? s.t_end : s.average_from);
     t = next;
     if (s.record) record(t);
-    if (std::abs(cv.state()[0] - model.theta_eq()) > s.runaway_excursion) {
+    if (std::abs(cv.dynamic_state()[0] - model.theta_eq()) > s.runaway_excursion) {
       out.runaway = true;
       break;
     }
     if (started) {
-      const double* y = cv.state().data();
+      const double* y = cv.dynamic_state().data();
       out.theta_min = std::min(out.theta_min, y[0]);
       out.theta_max = std::max(out.theta_max, y[0]);
       const double f = model.pto_force(y), x = model.pto_stroke(y), phi = y[0] - model.theta_eq();
@@ -99,6 +110,22 @@ PitchRecord simulate(const PitchModel& model, const Schedule& s, const Tolerance
   out.phase = std::atan2(sn, c);
   out.steps = cv.steps();
   return out;
+}
+}  // namespace
+
+bool uses_runge_kutta(const PitchModel& model, const Tolerances& tol) {
+  using M = Tolerances::Method;
+  return tol.method == M::RungeKutta ||
+         (tol.method == M::Auto && model.fastest_rate() <= tol.explicit_rate_limit);
+}
+
+PitchRecord simulate(const PitchModel& model, const Schedule& s, const Tolerances& tol) {
+  if (uses_runge_kutta(model, tol)) {
+    RungeKuttaIntegrator rk(model, tol);
+    return integrate(model, s, rk);
+  }
+  CvodeIntegrator cv(model, tol);
+  return integrate(model, s, cv);
 }
 
 CaptureWidth capture_width_regular(double P, double D, double H, double T, const Water& w) {
@@ -253,13 +280,32 @@ std::vector<waves::WaveComponent> IrregularPowerProblem::sea_components(const De
   return waves::irregular_sea(Hs, Tp, o.gamma, device.water.depth, n, o.seed, device.water.gravity);
 }
 
+namespace {
+// The excitation's grid: to a period past the record, for the highest component (4 ωp) ω dt =
+// 0.25, cubic error < 1e-3 of that (tiny) component, < 1e-5 near the peak.
+struct Tabulation {
+  double t_end, dt;
+};
+Tabulation excitation_grid(double Tp, const IrregularOptions& o) {
+  const double wp = 2 * std::numbers::pi / Tp;
+  return {(o.ramp_periods + o.record_periods) * Tp + Tp, 0.25 / (waves::irregular_band_high * wp)};
+}
+bool needs_elevation(const Fidelity& f, const IrregularOptions& o) {
+  return f.nonlinear_froude_krylov || o.record;
+}
+}  // namespace
+
 std::shared_ptr<const IrregularPowerProblem::UnitSea> IrregularPowerProblem::unit_sea(
-    const Device& device, double Tp, const IrregularOptions& o) {
+    const Device& device, double Tp, const IrregularOptions& o, const Fidelity& fidelity) {
   auto u = std::make_shared<UnitSea>();
   u->components = sea_components(device, 1.0, Tp, o);
   u->linear = linearise(device, 2 * std::numbers::pi / Tp);
   u->excitation = Excitation::irregular(device.hydro, u->components,
                                         device.geometry.sphere_centre.x(), o.ramp_periods * Tp);
+  if (!uses_frequency_domain(device, fidelity, o.time_domain)) {
+    const Tabulation g = excitation_grid(Tp, o);
+    u->excitation.tabulate(g.t_end, g.dt, needs_elevation(fidelity, o));
+  }
   u->representative = linearise(device, u->excitation.representative_omega());
   u->incident = capture_width_irregular(0.0, device.diameter(), u->components, device.water);
   return u;
@@ -268,10 +314,10 @@ std::shared_ptr<const IrregularPowerProblem::UnitSea> IrregularPowerProblem::uni
 IrregularPowerProblem::IrregularPowerProblem(const Device& device, const Fidelity& fidelity,
                                              double Hs, double Tp, const IrregularOptions& o,
                                              std::shared_ptr<const RadiationStateSpace> memory)
-    : IrregularPowerProblem(
-          device, fidelity, Hs, Tp,
-          (check_wave(Hs, Tp, device, o.allow_breaking, "--Hs", "--Tp"), unit_sea(device, Tp, o)),
-          o, std::move(memory)) {}
+    : IrregularPowerProblem(device, fidelity, Hs, Tp,
+                            (check_wave(Hs, Tp, device, o.allow_breaking, "--Hs", "--Tp"),
+                             unit_sea(device, Tp, o, fidelity)),
+                            o, std::move(memory)) {}
 
 IrregularPowerProblem::IrregularPowerProblem(const Device& device, const Fidelity& fidelity,
                                              double Hs, double Tp,
@@ -291,14 +337,12 @@ IrregularPowerProblem::IrregularPowerProblem(const Device& device, const Fidelit
   const double total = (o.ramp_periods + o.record_periods) * Tp;
   components_ = unit_->components;
   for (auto& c : components_) c.amplitude *= Hs;
-  const double wp = 2 * std::numbers::pi / Tp;
   linear_ = unit_->linear;
   excitation_ = unit_->excitation.scaled(Hs);
   representative_ = unit_->representative;
-  // grid for the highest component (4 ωp): ω dt = 0.25, cubic error < 1e-3 of that (tiny)
-  // component, < 1e-5 near the peak
-  tabulate_to_ = total + Tp;
-  tabulate_dt_ = 0.25 / (waves::irregular_band_high * wp);
+  const Tabulation g = excitation_grid(Tp, o);
+  tabulate_to_ = g.t_end;
+  tabulate_dt_ = g.dt;
   schedule_.average_from = o.ramp_periods * Tp;
   schedule_.t_end = total;
   schedule_.check_dt = Tp / std::max(1, o.samples_per_period);
@@ -311,8 +355,10 @@ IrregularPowerProblem::IrregularPowerProblem(const Device& device, const Fidelit
 
 const PitchModel& IrregularPowerProblem::model() const {
   if (!model_) {
-    Excitation e = excitation_;
-    e.tabulate(tabulate_to_, tabulate_dt_);
+    Excitation e = excitation_;  // tabulated by the unit sea unless it was made for another level
+    const bool elevation = needs_elevation(fidelity_, options_);
+    if (!e.tabulated() || (elevation && !e.elevation_tabulated()))
+      e.tabulate(tabulate_to_, tabulate_dt_, elevation);
     model_ = std::make_unique<PitchModel>(device_, fidelity_, std::move(e), memory_);
   }
   return *model_;

@@ -52,7 +52,9 @@ struct PitchRecord {
   TimeSeries series;
 };
 
+// With the explicit Runge–Kutta integrator or CVODE's BDF (Tolerances::method).
 PitchRecord simulate(const PitchModel& model, const Schedule& schedule, const Tolerances& tol);
+bool uses_runge_kutta(const PitchModel& model, const Tolerances& tol);
 
 struct CaptureWidth {
   double incident_deep;    // W/m, ρ g² H² T / (32π)
@@ -143,15 +145,18 @@ class IrregularPowerProblem {
                         std::shared_ptr<const RadiationStateSpace> memory = nullptr);
   // One Tp's sea at Hs = 1 m with what depends on it alone (the excitation harmonics, the
   // linear coefficients, the incident power), shared by a power matrix's Hs: a_i, the moment
-  // harmonics and the excitation scale with Hs, the incident power with Hs².
+  // harmonics and the excitation scale with Hs, the incident power with Hs². At a time-domain
+  // `fidelity` the excitation is tabulated here, once per Tp (~0.1 s for 754 components), not
+  // per sea state; at the frequency-domain level it is not (the harmonics are all it needs).
   struct UnitSea {
     std::vector<waves::WaveComponent> components;
-    Excitation excitation;  // not tabulated
+    Excitation excitation;  // tabulated for the time-domain levels
     LinearCoefficients linear, representative;
     CaptureWidth incident;  // incident_deep, incident_finite at Hs = 1 m
   };
   static std::shared_ptr<const UnitSea> unit_sea(const Device& device, double Tp,
-                                                 const IrregularOptions& options);
+                                                 const IrregularOptions& options,
+                                                 const Fidelity& fidelity);
   IrregularPowerProblem(const Device& device, const Fidelity& fidelity, double Hs, double Tp,
                         std::shared_ptr<const UnitSea> unit, const IrregularOptions& options,
                         std::shared_ptr<const RadiationStateSpace> memory = nullptr);
@@ -184,7 +189,7 @@ class IrregularPowerProblem {
   IrregularOptions options_;
   std::shared_ptr<const UnitSea> unit_;
   LinearCoefficients representative_;  // at the excitation's representative ω (I_a, B)
-  Excitation excitation_;              // not tabulated: the model's copy is
+  Excitation excitation_;              // the unit sea's, times Hs (its tables too)
   std::shared_ptr<const RadiationStateSpace> memory_;
   double tabulate_to_ = 0, tabulate_dt_ = 0;
   mutable std::unique_ptr<PitchModel> model_;

@@ -41,8 +41,8 @@ PowerMatrix power_matrix(const Device& device, const Fidelity& fidelity,
 #pragma omp parallel for schedule(dynamic)
   for (long j = 0; j < static_cast<long>(nt); ++j) {
     try {
-      seas[static_cast<std::size_t>(j)] =
-          IrregularPowerProblem::unit_sea(device, o.Tp[static_cast<std::size_t>(j)], o.irregular);
+      seas[static_cast<std::size_t>(j)] = IrregularPowerProblem::unit_sea(
+          device, o.Tp[static_cast<std::size_t>(j)], o.irregular, fidelity);
     } catch (const std::exception& e) {
       sea_error[static_cast<std::size_t>(j)] = e.what();
     }

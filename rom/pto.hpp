@@ -4,6 +4,7 @@
 // absorbed power C r² θ'²; or a rotary damper (M = −C θ', C in N·m·s/rad). Optional spring about
 // θ_eq and spring-damper end stops.
 #include "rom/device_file.hpp"
+#include "rom/uniform_table.hpp"
 
 namespace wec::rom {
 
@@ -40,6 +41,7 @@ class Pto {
   bool linearised_;
   double lever_eq_;
   double stop_k_;
+  UniformTable lever_table_;  // r(θ) over θ_eq ± kPitchTableSpan (not linearised; exact beyond)
 };
 
 }  // namespace wec::rom

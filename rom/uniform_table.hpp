@@ -8,6 +8,10 @@
 
 namespace wec::rom {
 
+// Half-width of the pitch tables about θ_eq (still-water moment, PTO lever), rad: the half turn
+// at which a simulation stops as a runaway (Schedule::runaway_excursion), and a margin.
+inline constexpr double kPitchTableSpan = 3.141592653589793 + 0.25;
+
 class UniformTable {
  public:
   UniformTable() = default;
