@@ -20,4 +20,18 @@ double observed_order(double h1, double h2, double h3, double f1, double f2, dou
   return p;
 }
 
+bool Extrapolation::valid() const {
+  return std::isfinite(order) && std::isfinite(value) && std::isfinite(uncertainty);
+}
+
+Extrapolation richardson(double h1, double h2, double h3, double f1, double f2, double f3) {
+  Extrapolation e;
+  e.order = observed_order(h1, h2, h3, f1, f2, f3);
+  const double gain = std::pow(h2 / h1, e.order) - 1;  // NaN propagates
+  e.value = f1 + (f1 - f2) / gain;
+  e.uncertainty = 1.25 * std::abs(e.value - f1);
+  if (!e.valid()) e.value = e.uncertainty = std::nan("");
+  return e;
+}
+
 }  // namespace wec::calibration

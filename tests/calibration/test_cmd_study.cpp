@@ -56,3 +56,45 @@ TEST(WecStudyAccuracy, RomFidelityLevelsAgainstASpotcheck) {
               dir.file("log.txt")),
       2);
 }
+
+// The SPH part without the wave tank (`--no-wave`): a coarse 2D free decay at three dp. Each
+// row has its period, damping ratio and cost; the Richardson limit is printed where the finest
+// three converge monotonically, and the errors against it are each row's distance from it.
+TEST(WecStudyAccuracy, DecayStudyReportsPeriodDampingAndTheirLimits) {
+  TempDir dir("cmd_study_decay");
+  const std::string out = dir.file("acc");
+  const std::string cmd =
+      "study accuracy --device " WECSPH_SOURCE_DIR
+      "/cases/wavestar_2d.linear-theory.toml --decay-scene " WECSPH_SOURCE_DIR
+      "/cases/wavestar_decay_2d.toml --dp 0.25,0.2,0.14 --decay-end 3.5 --no-wave "
+      "--reference-period 1.9 --out " +
+      out + " --doc " + dir.file("ACCURACY_2D.md");
+  ASSERT_EQ(run_wec(cmd, dir.file("log.txt")), 0) << read(dir.file("log.txt"));
+  const std::string md = read(dir.file("ACCURACY_2D.md"));
+  EXPECT_NE(md.find("### Free-decay natural period"), std::string::npos) << md;
+  EXPECT_EQ(md.find("### Wave height"), std::string::npos) << md;
+  EXPECT_NE(md.find("| damping ratio"), std::string::npos) << md;
+  EXPECT_NE(md.find("--reference-period 1.9 --no-wave"), std::string::npos) << md;
+  EXPECT_NE(md.find("(accuracy_2d.png)"), std::string::npos) << md;  // named after the doc
+  std::ifstream csv(out + "/resolution.csv");
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(
+      line.rfind("quantity,dp,value,error_vs_finest,error_vs_theory,error_vs_extrapolated", 0), 0u)
+      << line;
+  int periods = 0, zetas = 0;
+  while (std::getline(csv, line)) {
+    periods += line.rfind("damped period,", 0) == 0;
+    zetas += line.rfind("damping ratio,", 0) == 0;
+  }
+  EXPECT_EQ(periods, 3);
+  EXPECT_EQ(zetas, 3);
+  // either a limit with its order or the statement that there is none, for both quantities
+  std::size_t said = 0;
+  for (std::size_t at = 0; (at = md.find("Observed order of convergence", at)) != std::string::npos;
+       ++at)
+    ++said;
+  EXPECT_EQ(said, 2u) << md;
+  // the same command again reuses the three runs
+  ASSERT_EQ(run_wec(cmd + " --no-run", dir.file("log2.txt")), 0) << read(dir.file("log2.txt"));
+}

@@ -23,3 +23,22 @@ TEST(ObservedOrder, OscillatoryOrFlatHasNoOrder) {
   EXPECT_TRUE(std::isnan(observed_order(0.1, 0.14, 0.2, 1.0, 1.1, 1.05)));
   EXPECT_TRUE(std::isnan(observed_order(0.1, 0.14, 0.2, 1.0, 1.0, 1.05)));
 }
+
+TEST(Richardson, ExtrapolatesAnExactErrorLawToItsLimit) {
+  using wec::calibration::richardson;
+  for (double p : {1.0, 2.0, 3.0}) {
+    auto f = [&](double h) { return 1.9 - 0.8 * std::pow(h, p); };
+    const auto e = richardson(0.07, 0.1, 0.14, f(0.07), f(0.1), f(0.14));
+    ASSERT_TRUE(e.valid()) << p;
+    EXPECT_NEAR(e.order, p, 1e-8);
+    EXPECT_NEAR(e.value, 1.9, 1e-9) << p;
+    // the band is 1.25 times the distance from the finest solution to the limit
+    EXPECT_NEAR(e.uncertainty, 1.25 * 0.8 * std::pow(0.07, p), 1e-9) << p;
+  }
+}
+
+TEST(Richardson, OscillatoryConvergenceGivesNoExtrapolation) {
+  const auto e = wec::calibration::richardson(0.1, 0.14, 0.2, 1.0, 1.1, 1.05);
+  EXPECT_FALSE(e.valid());
+  EXPECT_TRUE(std::isnan(e.value));
+}

@@ -1,14 +1,17 @@
 // `wec study accuracy`: what accuracy costs in time.
-//  (a) SPH resolution study at three or more dp: the free-decay natural period (whole-trajectory
-//      fit, calibration/free_decay_fit) and the wave height at the float position (first
-//      harmonic of a gauge in the empty tank); error against the finest dp and against theory
-//      (the device file's linear natural period; the paddle's target height), wall time, and the
-//      observed order of convergence;
+//  (a) SPH resolution study at three or more dp: the free decay's damped period and damping
+//      ratio (from its first extrema, calibration/decay_extrema) and the wave height at the
+//      float position (first harmonic of a gauge in the empty tank; `--no-wave` leaves it out);
+//      error against the finest dp, against theory (the device file's linear natural period and
+//      radiation damping; the paddle's target height) and against the Richardson limit dp -> 0
+//      of the finest three (calibration/convergence), with each run's wall time and CPU hours;
 //  (b) ROM fidelity levels against SPH spot-checks (`wec spotcheck` results): error in mean
 //      power and time per evaluation.
-// Writes OUT/resolution.csv, OUT/fidelity.csv, OUT/ACCURACY.md and OUT/accuracy.png
-// (tools/plot_accuracy.py); --doc FILE copies the markdown there and the PNG beside it.
+// Writes OUT/resolution.csv, OUT/fidelity.csv, OUT/ACCURACY.md and its figure
+// (tools/plot_accuracy.py); --doc FILE copies the markdown there and the PNG beside it, named
+// after it (docs/ACCURACY_3D.md -> docs/accuracy_3d.png).
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -24,6 +27,7 @@
 
 #include "calibration/calibration_error.hpp"
 #include "calibration/convergence.hpp"
+#include "calibration/decay_extrema.hpp"
 #include "calibration/device_body_model.hpp"
 #include "calibration/free_decay_fit.hpp"
 #include "calibration/pitch_decay_model.hpp"
@@ -54,8 +58,10 @@ struct StudyOptions {
   double decay_end = 5.0, wave_end = 12.0, H = 0.1, T = 2.0;
   std::string gauge = "eta_5", paddle = "paddle", body = "float";
   int periods = 3, threads = 1, decay_extrema = 3, jobs = 1;
+  double reference_period = std::nan("");  // a measured damped period (the seed's 1.9 s)
   std::string out = "out/accuracy", runs, doc;
   bool no_run = false, skip_sph = false;
+  bool no_wave = false;  // the decay study alone (a 3D wave tank at four dp costs days here)
   ExecutorOptions executor;
 };
 
@@ -81,26 +87,16 @@ double theory_period(const rom::Device& d, const calibration::BodyModel& b) {
   return 2 * std::numbers::pi / w;
 }
 
-// Times of the first n (at most) local extrema of y after the first sample. Throws when fewer
-// than two.
-std::vector<double> extrema_times(const std::vector<double>& t, const std::vector<double>& y,
-                                  int n) {
-  std::vector<double> out;
-  for (std::size_t i = 1; i + 1 < y.size() && static_cast<int>(out.size()) < n; ++i)
-    if ((y[i] - y[i - 1]) * (y[i + 1] - y[i]) < 0) {
-      // parabola through the three samples: the extremum's time
-      const double a = y[i - 1] - 2 * y[i] + y[i + 1];
-      const double h = t[i + 1] - t[i];
-      out.push_back(a != 0 ? t[i] + 0.5 * h * (y[i - 1] - y[i + 1]) / a : t[i]);
-    }
-  if (out.size() < 2)
-    throw calibration::CalibrationError(
-        fmt::format("free decay: {} extrema found, 2 needed (record too short)", out.size()));
-  return out;
+// Its linear damping ratio at that period: B(ω_n) / (2 (I + I_a(ω_n)) ω_n), radiation alone.
+double theory_damping_ratio(const rom::Device& d, const calibration::BodyModel& b, double T) {
+  const double w = 2 * std::numbers::pi / T;
+  return interp(d.hydro.omega, d.hydro.radiation_damping, w) /
+         (2 * (b.inertia + interp(d.hydro.omega, d.hydro.added_inertia, w)) * w);
 }
 
 struct Level {
-  double dp = 0, value = 0, wall = 0, rate = 0;
+  double dp = 0, value = 0, wall = 0, rate = 0, cpu_hours = 0;
+  std::size_t particles = 0;
   double residual = 0;  // fit residual (decay) or unexplained share (wave)
   bool reused = false;
 };
@@ -122,6 +118,8 @@ Level level_of(const calibration::RunOutcome& run, double dp) {
   l.dp = dp;
   l.wall = run.record.wall_seconds;
   l.rate = run.record.particle_steps_per_second;
+  l.cpu_hours = run.record.wall_seconds * run.record.threads / 3600.0;
+  l.particles = run.record.initial_particles;
   l.reused = run.reused;
   return l;
 }
@@ -190,12 +188,18 @@ std::string command_line(const StudyOptions& o) {
   if (!o.skip_sph) {
     std::string dps;
     for (double d : o.dps) dps += (dps.empty() ? "" : ",") + fmt::format("{:g}", d);
-    c += fmt::format(" --decay-scene {} --wave-scene {} --dp {} --decay-end {:g} --wave-end {:g}",
-                     q(o.decay_scene), q(o.wave_scene), dps, o.decay_end, o.wave_end);
-    c += fmt::format(" --H {:g} --T {:g} --gauge {} --periods {} --decay-extrema {}", o.H, o.T,
-                     o.gauge, o.periods, o.decay_extrema);
+    c += fmt::format(" --decay-scene {} --dp {} --decay-end {:g} --decay-extrema {}",
+                     q(o.decay_scene), dps, o.decay_end, o.decay_extrema);
     for (const auto& s : o.decay_sets) c += " --decay-set " + q(s);
-    for (const auto& s : o.wave_sets) c += " --wave-set " + q(s);
+    if (std::isfinite(o.reference_period))
+      c += fmt::format(" --reference-period {:g}", o.reference_period);
+    if (o.no_wave) {
+      c += " --no-wave";
+    } else {
+      c += fmt::format(" --wave-scene {} --wave-end {:g} --H {:g} --T {:g} --gauge {} --periods {}",
+                       q(o.wave_scene), o.wave_end, o.H, o.T, o.gauge, o.periods);
+      for (const auto& s : o.wave_sets) c += " --wave-set " + q(s);
+    }
   } else {
     c += " --skip-sph";
   }
@@ -216,18 +220,18 @@ int study_accuracy(const StudyOptions& o) {
   const rom::Device device = rom::read_device_file(o.device);
   const calibration::BodyModel body = calibration::body_model_of(device);
   const double T_theory = theory_period(device, body);
+  const double zeta_theory = theory_damping_ratio(device, body, T_theory);
   std::ostringstream md;
   md << "# Accuracy and cost\n\n"
      << "GENERATED by `wec study accuracy` (wec " << wec::version_string()
      << "); every number below is from that run. The command line:\n\n```\n"
      << command_line(o) << "\n```\n\n";
 
-  std::vector<Level> decay, wave;
+  std::vector<Level> decay, decay_zeta, wave;
   if (!o.skip_sph) {
     // ---- (a) resolution: free-decay period and wave height at the float ----
     // every run first (side by side, or one Slurm job array), then the analysis; each scene
     // sets its domain.dp, so a run whose scene matches has that dp
-    const toml::table wave_scene = toml::parse_file(o.wave_scene);
     std::vector<calibration::RunRequest> requests;
     for (double dp : dps) {
       std::vector<std::string> e = o.decay_sets;
@@ -235,7 +239,8 @@ int study_accuracy(const StudyOptions& o) {
       e.push_back(fmt::format("time.end={:g}", o.decay_end));
       requests.push_back(study_run(runs, "decay_" + dp_tag(dp), o.decay_scene, e));
     }
-    for (double dp : dps) {
+    const toml::table wave_scene = o.no_wave ? toml::table{} : toml::parse_file(o.wave_scene);
+    for (double dp : o.no_wave ? std::vector<double>{} : dps) {
       std::vector<std::string> e = o.wave_sets;
       e.push_back(fmt::format("domain.dp={:g}", dp));
       for (auto& m : wave_maker_edits(wave_scene, o.paddle, o.H, o.T)) e.push_back(m);
@@ -255,8 +260,8 @@ int study_accuracy(const StudyOptions& o) {
       const std::vector<calibration::DecayRecord> one{d};
       // the damped period from the first extrema after release (robust to an SPH equilibrium
       // that differs from the ROM's, which a whole-trajectory fit about the ROM's θ_eq is not)
-      const auto ex = extrema_times(d.time, d.theta, o.decay_extrema);
-      l.value = 2 * (ex.back() - ex.front()) / static_cast<double>(ex.size() - 1);
+      const auto ex = calibration::decay_from_extrema(d.time, d.theta, o.decay_extrema);
+      l.value = ex.period;
       l.residual = std::nan("");
       try {
         const auto fit = calibration::fit_free_decay(
@@ -270,9 +275,14 @@ int study_accuracy(const StudyOptions& o) {
         fmt::print("  decay dp {:g} m: no whole-trajectory fit ({})\n", dp, err.what());
       }
       decay.push_back(l);
-      fmt::print("  decay dp {:g} m: damped period {:.4f} s\n", dp, l.value);
+      Level z = l;
+      z.value = ex.zeta;
+      z.residual = std::nan("");  // the fit's residual belongs to the period row
+      decay_zeta.push_back(z);
+      fmt::print("  decay dp {:g} m: damped period {:.4f} s, damping ratio {:.4f}\n", dp, l.value,
+                 ex.zeta);
     }
-    for (std::size_t k = 0; k < dps.size(); ++k) {
+    for (std::size_t k = 0; k < (o.no_wave ? 0 : dps.size()); ++k) {
       const double dp = dps[k];
       const RunRecord& rec = made[dps.size() + k].record;
       Level l = level_of(made[dps.size() + k], dp);
@@ -286,29 +296,58 @@ int study_accuracy(const StudyOptions& o) {
                  o.H);
     }
     std::ofstream csv((fs::path(o.out) / "resolution.csv").string());
-    csv << "quantity,dp,value,error_vs_finest,error_vs_theory,wall_seconds,particle_steps_per_"
-           "second,residual\n";
+    csv << "quantity,dp,value,error_vs_finest,error_vs_theory,error_vs_extrapolated,wall_seconds,"
+           "cpu_hours,particles,particle_steps_per_second,residual\n";
+    // one quantity against dp: error against the finest run, theory and the Richardson limit
+    // of the finest three (where an order is observed), with the cost of each run
     auto table = [&](const std::string& what, const std::vector<Level>& ls, double theory,
-                     const std::string& unit, const std::string& theory_name) {
+                     const std::string& unit, const std::string& theory_name, double reference,
+                     const std::string& reference_name) {
       const double finest = ls.back().value;
       const std::size_t n = ls.size();
-      const double p =
-          calibration::observed_order(ls[n - 1].dp, ls[n - 2].dp, ls[n - 3].dp, ls[n - 1].value,
-                                      ls[n - 2].value, ls[n - 3].value);
-      md << "| dp (m) | " << what << " (" << unit << ") | error vs finest | error vs "
-         << theory_name
-         << " | residual | wall time (s) | particle-steps/s |\n|---|---|---|---|---|---|---|\n";
+      const auto ext = calibration::richardson(ls[n - 1].dp, ls[n - 2].dp, ls[n - 3].dp,
+                                               ls[n - 1].value, ls[n - 2].value, ls[n - 3].value);
+      md << "| dp (m) | particles | " << what << " (" << unit
+         << ") | error vs finest | error vs dp → 0 | error vs " << theory_name
+         << " | residual | wall time (s) | CPU hours | particle-steps/s |\n"
+         << "|---|---|---|---|---|---|---|---|---|---|\n";
       for (const auto& l : ls) {
         const double ef = (l.value - finest) / finest, et = (l.value - theory) / theory;
-        md << fmt::format("| {:g} | {:.4f} | {:+.2f}% | {:+.2f}% | {} | {} | {} |\n", l.dp, l.value,
-                          100 * ef, 100 * et, fmt_or_dash(l.residual, "{:.3g}"),
-                          fmt_or_dash(l.wall, "{:.0f}"), fmt_or_dash(l.rate, "{:.3g}"));
-        csv << fmt::format("{},{},{:.8g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n", what, l.dp, l.value,
-                           ef, et, l.wall, l.rate, l.residual);
+        const double ee = ext.valid() ? (l.value - ext.value) / ext.value : std::nan("");
+        md << fmt::format("| {:g} | {} | {:.4f} | {:+.2f}% | {} | {:+.2f}% | {} | {} | {} | {} |\n",
+                          l.dp, l.particles, l.value, 100 * ef, fmt_or_dash(100 * ee, "{:+.2f}%"),
+                          100 * et, fmt_or_dash(l.residual, "{:.3g}"),
+                          fmt_or_dash(l.wall, "{:.0f}"), fmt_or_dash(l.cpu_hours, "{:.3g}"),
+                          fmt_or_dash(l.rate, "{:.3g}"));
+        csv << fmt::format("{},{},{:.8g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{},{:.6g},{:.6g}\n",
+                           what, l.dp, l.value, ef, et, ee, l.wall, l.cpu_hours, l.particles,
+                           l.rate, l.residual);
+      }
+      if (!ext.valid()) {
+        md << "\nObserved order of convergence (finest three): not monotone (no order, no "
+              "extrapolation)\n\n";
+        return;
       }
       md << fmt::format(
-          "\nObserved order of convergence (finest three): {}\n\n",
-          std::isfinite(p) ? fmt::format("{:.2f}", p) : std::string("not monotone (no order)"));
+          "\nObserved order of convergence (finest three): {:.2f}. Richardson extrapolation to "
+          "dp → 0: {:.4f} ± {:.4f} {} (the band is the fine-grid GCI, 1.25 × the distance from "
+          "the finest run). {} {:.4g} {}: the limit is {:+.1f}% from it",
+          ext.order, ext.value, ext.uncertainty, unit, theory_name, theory, unit,
+          100 * (ext.value - theory) / theory);
+      if (std::isfinite(reference))
+        md << fmt::format("; {} {:.4g} {}: {:+.1f}%", reference_name, reference, unit,
+                          100 * (ext.value - reference) / reference);
+      md << ".";
+      for (double tol : {0.10, 0.05, 0.02}) {
+        const auto hit = std::find_if(ls.begin(), ls.end(), [&](const Level& l) {
+          return std::abs(l.value - ext.value) <= tol * std::abs(ext.value);
+        });
+        md << (hit == ls.end()
+                   ? fmt::format(" Within {:g}% of the limit: no run here.", 100 * tol)
+                   : fmt::format(" Within {:g}% of the limit: dp {:g} m, {} CPU hours.", 100 * tol,
+                                 hit->dp, fmt_or_dash(hit->cpu_hours, "{:.2g}")));
+      }
+      md << "\n\n";
     };
     md << "## (a) SPH resolution\n\n### Free-decay natural period\n\n"
        << fmt::format(
@@ -319,14 +358,22 @@ int study_accuracy(const StudyOptions& o) {
               "column is that of the whole-trajectory fit about the ROM's equilibrium (– when "
               "no fit could be made).\n\n",
               o.decay_scene, o.decay_extrema, o.device, T_theory);
-    table("damped period", decay, T_theory, "s", "linear theory");
-    md << "### Wave height at the float position\n\n"
-       << fmt::format(
-              "Scene `{}` (no float), wave maker H = {:g} m, T = {:g} s, {:g} s; height = 2 × "
-              "the first harmonic of `{}` over the last {} periods. Theory: the wave maker's "
-              "target height.\n\n",
-              o.wave_scene, o.H, o.T, o.wave_end, o.gauge, o.periods);
-    table("wave height", wave, o.H, "m", "target");
+    table("damped period", decay, T_theory, "s", "linear theory", o.reference_period, "reference");
+    md << fmt::format(
+        "Damping ratio from the same extrema: ζ = δ / sqrt(4π² + δ²), δ the mean of 2 ln of "
+        "the ratio of successive swings (extremum to extremum). Theory: the device file's "
+        "radiation damping at its natural period, B / (2 (I + I_a) ω_n) = {:.4f}.\n\n",
+        zeta_theory);
+    table("damping ratio", decay_zeta, zeta_theory, "–", "linear theory", std::nan(""), "");
+    if (!o.no_wave) {
+      md << "### Wave height at the float position\n\n"
+         << fmt::format(
+                "Scene `{}` (no float), wave maker H = {:g} m, T = {:g} s, {:g} s; height = 2 × "
+                "the first harmonic of `{}` over the last {} periods. Theory: the wave maker's "
+                "target height.\n\n",
+                o.wave_scene, o.H, o.T, o.wave_end, o.gauge, o.periods);
+      table("wave height", wave, o.H, "m", "target", std::nan(""), "");
+    }
   }
 
   // ---- (b) ROM fidelity against SPH spot-checks ----
@@ -364,10 +411,18 @@ int study_accuracy(const StudyOptions& o) {
     md << "\n";
   }
   const std::string md_file = (fs::path(o.out) / "ACCURACY.md").string();
-  const std::string png = (fs::path(o.out) / "accuracy.png").string();
-  md << "![error against cost](accuracy.png)\n\n`accuracy.png`: `tools/plot_accuracy.py " << o.out
-     << "` (left: SPH error against wall time per dp; right: ROM power error against time per "
-        "evaluation per level).\n";
+  // the figure is named after the document (ACCURACY_3D.md -> accuracy_3d.png), so two studies
+  // can share docs/
+  std::string png_name = o.doc.empty() ? "ACCURACY" : fs::path(o.doc).stem().string();
+  std::transform(png_name.begin(), png_name.end(), png_name.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  png_name += ".png";
+  const std::string png = (fs::path(o.out) / png_name).string();
+  md << "![error against cost](" << png_name << ")\n\n`" << png_name
+     << "`: `tools/plot_accuracy.py " << o.out
+     << "` (SPH error against dp and against CPU hours per run, each quantity against its "
+        "limit dp → 0 where one is extrapolated; ROM power error against time per evaluation "
+        "per level).\n";
   {
     std::ofstream f(md_file);
     f << md.str();
@@ -383,7 +438,6 @@ int study_accuracy(const StudyOptions& o) {
     fmt::print("  plot FAILED or tools/plot_accuracy.py not found\n");
   if (!o.doc.empty()) {
     const fs::path doc(o.doc);
-    const std::string png_name = "accuracy.png";
     fs::copy_file(md_file, doc, fs::copy_options::overwrite_existing);
     if (fs::exists(png))
       fs::copy_file(png, doc.parent_path() / png_name, fs::copy_options::overwrite_existing);
@@ -428,6 +482,10 @@ void register_study_commands(CLI::App& app) {
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
   c->add_flag("--skip-sph", o->skip_sph, "only the ROM fidelity part (b)");
+  c->add_option("--reference-period", o->reference_period,
+                "a measured or published damped period to set the limit beside, s (e.g. 1.9, "
+                "the seed's)");
+  c->add_flag("--no-wave", o->no_wave, "resolution study of the free decay only (no wave runs)");
   add_executor_options(c, o->executor);
   c->callback([o] {
     check_executor(o->executor, "study accuracy");
