@@ -8,7 +8,11 @@
 #  (4) the numpy peer of (3) (tools/bench/numpy_power_matrix.py, same sea states and components,
 #      vectorised), in the same run, with its largest difference from wec's matrix;
 #  (5) (3) with --control damping+stiffness;
-#  (6) the 10 x 10 matrix at nonlinear-hydrostatics with C optimised per sea state (MATRIX_RUNS).
+#  (6) the 10 x 10 matrix at nonlinear-hydrostatics with C optimised per sea state (MATRIX_RUNS);
+#      with PEER_WEC=<a wec built at an earlier commit> the same matrix by it too, alternating,
+#      its median beside ours and tools/bench/rom_matrix_compare.py of the two first matrices
+#      (e.g. PEER_WEC=<build of 02bd486>/tools/wec: the CVODE-BDF-only path before the explicit
+#      integrator).
 # Times: wec's own JSON fields (optimise_seconds; power_matrix.json wall_seconds, which includes
 # reading the device file), so process start-up is not counted; numpy: time.perf_counter around
 # the matrix after reading its inputs.
@@ -40,6 +44,10 @@ $py tools/bench/numpy_power_matrix.py "$DEVICE" "$out/opt1/optimum.json" --Hs "$
 for i in $(seq "$MATRIX_RUNS"); do
   "$WEC" power-matrix "$DEVICE" --fidelity nonlinear-hydrostatics --Hs "$Hs" --Tp "$Tp" \
     --damping optimise --out "$out/pmn$i" -q >/dev/null
+  if [ -n "${PEER_WEC:-}" ]; then
+    "$PEER_WEC" power-matrix "$DEVICE" --fidelity nonlinear-hydrostatics --Hs "$Hs" --Tp "$Tp" \
+      --damping optimise --out "$out/pmp$i" -q >/dev/null
+  fi
 done
 
 $py - "$out" "$RUNS" "$MATRIX_RUNS" "$DEVICE" <<'PY'
@@ -68,4 +76,15 @@ line("(5) 10x10 matrix, linear, C and K_pto optimised", [x["wall_seconds"] for x
 pn = [load(f"pmn{i}/power_matrix.json") for i in range(1, mruns + 1)]
 if pn: line("(6) 10x10 matrix, nonlinear-hydrostatics, C optimised", [x["wall_seconds"] for x in pn], "s",
      1, f"; {pn[0]['evaluations']} evaluations")
+pp = [load(f"pmp{i}/power_matrix.json") for i in range(1, mruns + 1)
+      if os.path.exists(os.path.join(out, f"pmp{i}/power_matrix.json"))]
+if pp:
+    ratio = statistics.median(x["wall_seconds"] for x in pp) / statistics.median(
+        x["wall_seconds"] for x in pn)
+    line("(6) peer PEER_WEC", [x["wall_seconds"] for x in pp], "s", 1,
+         f"; {pp[0]['evaluations']} evaluations; peer / wec x{ratio:.2f}")
 PY
+if [ -n "${PEER_WEC:-}" ] && [ "$MATRIX_RUNS" -gt 0 ]; then
+  echo "(6) wec against the peer, cell by cell:"
+  $py tools/bench/rom_matrix_compare.py "$out/pmp1/power_matrix.json" "$out/pmn1/power_matrix.json"
+fi
