@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <functional>
 #include <sstream>
@@ -12,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/input/parameter_dictionary.hpp"
 #include "sph/scene/scene.hpp"
 
 namespace wec::sph::scenetest {
@@ -161,6 +163,65 @@ inline std::size_t fluid_outside_tank(const Scene& scene, double margin, bool op
     }
   }
   return outside;
+}
+
+// The Zhao et al. (1996) wedge drop (cases/wedge_drop_zhao1996_2d.toml, keel 0.02 m above the
+// water at the start): the vertical fluid force on the 0.2 m measuring section (0.2 x the force
+// per metre) at `ms` milliseconds after the keel reaches the water.
+inline std::vector<double> wedge_force_after_contact(const Series& s,
+                                                     const std::vector<double>& ms) {
+  const auto pos = s.column("wedge.position"), force = s.column("wedge.force_fluid");
+  auto at = [](const std::vector<double>& x, const std::vector<double>& y, double v) {
+    for (std::size_t i = 1; i < x.size(); ++i)
+      if (x[i] >= v) return y[i - 1] + (y[i] - y[i - 1]) * (v - x[i - 1]) / (x[i] - x[i - 1]);
+    return y.back();
+  };
+  std::vector<double> depth;  // of the keel below the still water, increasing through 0
+  for (double p : pos) depth.push_back(-(0.02 + p));
+  const double t_contact = at(depth, s.time, 0.0);
+  std::vector<double> out;
+  for (double m : ms) out.push_back(0.2 * at(s.time, force, t_contact + 1e-3 * m));
+  return out;
+}
+
+// The wedge drop at uniform `fine_dp` and at twice that spacing with a zone of `fine_dp` around
+// the keel (the wedge, its jets and the water it displaces within 0.35 m of the keel), to `end_ms`
+// after contact: the section force at each of `ms` and the particles and steps each run took.
+struct WedgeZoneComparison {
+  std::vector<double> uniform, zoned;  // N on the 0.2 m section, at each of ms
+  std::size_t uniform_particles = 0, zoned_particles = 0;
+  long long uniform_steps = 0, zoned_steps = 0;
+};
+inline WedgeZoneComparison wedge_with_a_keel_zone(double fine_dp, double end_ms,
+                                                  const std::vector<double>& ms) {
+  WedgeZoneComparison c;
+  const double start = 0.02 / 6.15;  // the keel falls 0.02 m at 6.15 m/s before contact
+  for (bool zone : {false, true}) {
+    std::string text = read_text(case_file("wedge_drop_zhao1996_2d.toml"));
+    if (zone)
+      text += "\n[[resolution.zones]]\nlower = [-0.5, -0.35]\nupper = [0.5, 0.6]\ndp = " +
+              std::to_string(fine_dp) + "\n";
+    auto d = wec::input::Dictionary::from_string(text, "wedge_drop_zhao1996_2d.toml");
+    d->set("domain.dp=" + std::to_string(zone ? 2 * fine_dp : fine_dp));
+    Scene scene = build_scene(*d);
+    const auto series = run(scene, start + 1e-3 * end_ms, 0.0001);
+    (zone ? c.zoned : c.uniform) = wedge_force_after_contact(series, ms);
+    (zone ? c.zoned_particles : c.uniform_particles) = scene.simulation->particles().size();
+    (zone ? c.zoned_steps : c.uniform_steps) = scene.simulation->steps();
+  }
+  return c;
+}
+
+// Prints both runs' forces and checks the zone's within `tolerance` of the uniform run's.
+inline void expect_zone_force_is_uniform(const WedgeZoneComparison& c,
+                                         const std::vector<double>& ms, double tolerance) {
+  for (std::size_t k = 0; k < ms.size(); ++k) {
+    std::printf("t = %4.1f ms: F(0.2 m) uniform %.0f N, zone %.0f N (%+.2f%%)\n", ms[k],
+                c.uniform[k], c.zoned[k], 100 * (c.zoned[k] / c.uniform[k] - 1));
+    EXPECT_NEAR(c.zoned[k] / c.uniform[k], 1.0, tolerance) << ms[k] << " ms";
+  }
+  std::printf("particles: uniform %zu, zone %zu; steps %lld, %lld\n", c.uniform_particles,
+              c.zoned_particles, c.uniform_steps, c.zoned_steps);
 }
 
 }  // namespace wec::sph::scenetest

@@ -229,3 +229,14 @@ TEST(VariableResolution, RefusesZonesItCannotRun) {
                     zone("[0.25, 0.1]", "[0.3, 0.15]", 0.0025)),
             "accepted");
 }
+
+// Slamming is where a fine zone pays most: the Zhao wedge drop at 0.02 m with a 0.01 m zone
+// around the keel has the uniform 0.01 m run's force to 7.5 ms after contact (the validation
+// test `VariableResolutionWedge` does 0.01 / 0.005 m to 10 ms) at under half its particles.
+TEST(VariableResolution, WedgeDropWithAKeelZoneHasTheUniformFineForce) {
+  scenetest::SingleThread one;
+  const std::vector<double> ms{2.5, 5.0, 7.5};
+  const auto c = scenetest::wedge_with_a_keel_zone(0.01, 7.6, ms);
+  scenetest::expect_zone_force_is_uniform(c, ms, 0.02);
+  EXPECT_LT(c.zoned_particles, c.uniform_particles / 2);
+}
