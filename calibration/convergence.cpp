@@ -1,5 +1,6 @@
 #include "calibration/convergence.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace wec::calibration {
@@ -21,7 +22,7 @@ double observed_order(double h1, double h2, double h3, double f1, double f2, dou
 }
 
 bool Extrapolation::valid() const {
-  return std::isfinite(order) && std::isfinite(value) && std::isfinite(uncertainty);
+  return std::isfinite(value) && std::isfinite(uncertainty);
 }
 
 Extrapolation richardson(double h1, double h2, double h3, double f1, double f2, double f3) {
@@ -30,7 +31,17 @@ Extrapolation richardson(double h1, double h2, double h3, double f1, double f2, 
   const double gain = std::pow(h2 / h1, e.order) - 1;  // NaN propagates
   e.value = f1 + (f1 - f2) / gain;
   e.uncertainty = 1.25 * std::abs(e.value - f1);
-  if (!e.valid()) e.value = e.uncertainty = std::nan("");
+  if (!std::isfinite(e.order) || !e.valid()) e.value = e.uncertainty = std::nan("");
+  return e;
+}
+
+Extrapolation limit_of(double h1, double h2, double h3, double f1, double f2, double f3) {
+  Extrapolation e = richardson(h1, h2, h3, f1, f2, f3);
+  if (e.valid()) return e;
+  const auto [lo, hi] = std::minmax({f1, f2, f3});
+  e.order = std::nan("");
+  e.value = 0.5 * (lo + hi);
+  e.uncertainty = 0.5 * (hi - lo);
   return e;
 }
 

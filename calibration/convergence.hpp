@@ -18,4 +18,9 @@ struct Extrapolation {
 };
 Extrapolation richardson(double h1, double h2, double h3, double f1, double f2, double f3);
 
+// The limit h -> 0 the finest three support: the Richardson limit where they converge
+// monotonically; else (oscillatory or flat convergence) the middle of their range with half the
+// range as its band and no order (NaN), the bound Celik et al. give for oscillatory convergence.
+Extrapolation limit_of(double h1, double h2, double h3, double f1, double f2, double f3);
+
 }  // namespace wec::calibration

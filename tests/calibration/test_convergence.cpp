@@ -42,3 +42,16 @@ TEST(Richardson, OscillatoryConvergenceGivesNoExtrapolation) {
   EXPECT_FALSE(e.valid());
   EXPECT_TRUE(std::isnan(e.value));
 }
+
+TEST(Richardson, OscillatingSolutionsBoundTheLimitByTheirRange) {
+  using wec::calibration::limit_of;
+  // the 3D decay's damped periods at dp 0.14, 0.1, 0.07 m: up, then down
+  const auto e = limit_of(0.07, 0.1, 0.14, 1.8433, 1.8517, 1.8399);
+  ASSERT_TRUE(e.valid());
+  EXPECT_TRUE(std::isnan(e.order));
+  EXPECT_NEAR(e.value, 0.5 * (1.8399 + 1.8517), 1e-12);
+  EXPECT_NEAR(e.uncertainty, 0.5 * (1.8517 - 1.8399), 1e-12);
+  // monotone solutions: the Richardson limit itself
+  auto f = [](double h) { return 2.0 + h * h; };
+  EXPECT_NEAR(limit_of(0.05, 0.1, 0.2, f(0.05), f(0.1), f(0.2)).value, 2.0, 1e-9);
+}

@@ -305,8 +305,8 @@ int study_accuracy(const StudyOptions& o) {
                      const std::string& reference_name) {
       const double finest = ls.back().value;
       const std::size_t n = ls.size();
-      const auto ext = calibration::richardson(ls[n - 1].dp, ls[n - 2].dp, ls[n - 3].dp,
-                                               ls[n - 1].value, ls[n - 2].value, ls[n - 3].value);
+      const auto ext = calibration::limit_of(ls[n - 1].dp, ls[n - 2].dp, ls[n - 3].dp,
+                                             ls[n - 1].value, ls[n - 2].value, ls[n - 3].value);
       md << "| dp (m) | particles | " << what << " (" << unit
          << ") | error vs finest | error vs dp → 0 | error vs " << theory_name
          << " | residual | wall time (s) | CPU hours | particle-steps/s |\n"
@@ -324,16 +324,23 @@ int study_accuracy(const StudyOptions& o) {
                            l.rate, l.residual);
       }
       if (!ext.valid()) {
-        md << "\nObserved order of convergence (finest three): not monotone (no order, no "
-              "extrapolation)\n\n";
+        md << "\nObserved order of convergence (finest three): none (no limit)\n\n";
         return;
       }
-      md << fmt::format(
-          "\nObserved order of convergence (finest three): {:.2f}. Richardson extrapolation to "
-          "dp → 0: {:.4f} ± {:.4f} {} (the band is the fine-grid GCI, 1.25 × the distance from "
-          "the finest run). {} {:.4g} {}: the limit is {:+.1f}% from it",
-          ext.order, ext.value, ext.uncertainty, unit, theory_name, theory, unit,
-          100 * (ext.value - theory) / theory);
+      if (std::isfinite(ext.order))
+        md << fmt::format(
+            "\nObserved order of convergence (finest three): {:.2f}. Richardson extrapolation to "
+            "dp → 0: {:.4f} ± {:.4f} {} (the band is the fine-grid GCI, 1.25 × the distance from "
+            "the finest run).",
+            ext.order, ext.value, ext.uncertainty, unit);
+      else
+        md << fmt::format(
+            "\nObserved order of convergence (finest three): none, the convergence oscillates. "
+            "Limit dp → 0 taken as the middle of their range: {:.4f} ± {:.4f} {} (half the "
+            "range).",
+            ext.value, ext.uncertainty, unit);
+      md << fmt::format(" {} {:.4g} {}: the limit is {:+.1f}% from it", theory_name, theory, unit,
+                        100 * (ext.value - theory) / theory);
       if (std::isfinite(reference))
         md << fmt::format("; {} {:.4g} {}: {:+.1f}%", reference_name, reference, unit,
                           100 * (ext.value - reference) / reference);
