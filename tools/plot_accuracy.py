@@ -41,7 +41,11 @@ def main(argv=None):
     a = ap.parse_args(argv)
     res = rows(os.path.join(a.dir, "resolution.csv"))
     fid = rows(os.path.join(a.dir, "fidelity.csv"))
-    fig, (by_dp, by_cost, right) = plt.subplots(1, 3, figsize=(14, 4))
+    if fid:
+        fig, (by_dp, by_cost, right) = plt.subplots(1, 3, figsize=(14, 4))
+    else:  # a resolution study alone: no empty ROM panel
+        fig, (by_dp, by_cost) = plt.subplots(1, 2, figsize=(10, 4))
+        right = None
     by_q = defaultdict(list)
     for r in res:
         by_q[r["quantity"]].append(r)
@@ -68,18 +72,19 @@ def main(argv=None):
         if by_q:
             ax.legend(fontsize=7)
     by_level = defaultdict(list)
-    for r in fid:
+    for r in fid if right is not None else []:
         by_level[r["level"]].append(r)
     for i, (lvl, rs) in enumerate(by_level.items()):
         t = sum(float(r["seconds_per_evaluation"]) for r in rs) / len(rs) * 1e3
         e = sum(abs(float(r["rel_error"])) for r in rs) / len(rs) * 100
         right.loglog([t], [e], "s", color=f"C{i}", label=lvl)
-    right.set_xlabel("ROM time per evaluation (ms)")
-    right.set_ylabel("mean |P_rom - P_sph| / P_sph (%)")
-    right.set_title("ROM fidelity vs SPH spot-checks", fontsize=9)
-    right.grid(True, which="both", alpha=0.3)
-    if by_level:
-        right.legend(fontsize=7)
+    if right is not None:
+        right.set_xlabel("ROM time per evaluation (ms)")
+        right.set_ylabel("mean |P_rom - P_sph| / P_sph (%)")
+        right.set_title("ROM fidelity vs SPH spot-checks", fontsize=9)
+        right.grid(True, which="both", alpha=0.3)
+        if by_level:
+            right.legend(fontsize=7)
     fig.tight_layout()
     out = a.out or os.path.join(a.dir, "accuracy.png")
     fig.savefig(out, dpi=120)
