@@ -6,7 +6,7 @@
 #
 #   bash tools/study_accuracy_3d.sh RUNS [more wec study accuracy options, e.g. --no-run --doc docs/ACCURACY_3D.md]
 #
-# RUNS is a folder outside the repository for the SPH runs (4.4 CPU hours in all on an idle machine
+# RUNS is a folder outside the repository for the SPH runs (4.4 CPU hours in all on 2 threads
 # here; the dp 0.07 decay alone 0.9, the dp 0.1 forced run 2.3); a run that is there and matches is
 # reused, and one stopped with SIGTERM (it checkpoints) is resumed by the same command. WEC overrides
 # the executable (default build/tools/wec).
