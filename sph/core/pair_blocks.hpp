@@ -41,4 +41,43 @@ inline std::size_t first_block_covering(std::size_t k, const std::vector<std::si
   return first;
 }
 
+// The one driver of a blocked pair sum over n particles with per-particle sums of type Sums (a
+// struct of doubles, zero when value-initialised):
+//   block(lo, hi, sums)   adds block [lo, hi)'s pairs, sums[k - lo] for k in [lo, block_end);
+//   combine(total, part)  adds one block's part of a particle's sums to its total;
+//   finish(k, total)      takes particle k's total over its blocks, added in block order.
+// Threads share the blocks (dynamic), then the particles (static); neither changes a sum.
+template <class Sums, class Block, class Combine, class Finish>
+void sum_over_pair_blocks(const NeighbourList& list, std::size_t n, PairScratch& scratch,
+                          Block&& block, Combine&& combine, Finish&& finish) {
+  static_assert(sizeof(Sums) % sizeof(double) == 0);
+  constexpr std::size_t kWords = sizeof(Sums) / sizeof(double);
+  const std::size_t blocks = (n + kPairBlock - 1) / kPairBlock;
+  pair_block_ends(list, n, scratch.block_end);
+  if (scratch.block_sums.size() < blocks) scratch.block_sums.resize(blocks);
+  const std::ptrdiff_t sblocks = static_cast<std::ptrdiff_t>(blocks);
+  const std::ptrdiff_t sn = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel if (n > 256)
+  {
+#pragma omp for schedule(dynamic, 1)
+    for (std::ptrdiff_t sb = 0; sb < sblocks; ++sb) {
+      const std::size_t b = static_cast<std::size_t>(sb);
+      const std::size_t lo = b * kPairBlock, hi = std::min(n, lo + kPairBlock);
+      auto& words = scratch.block_sums[b];
+      words.assign((scratch.block_end[b] - lo) * kWords, 0.0);
+      block(lo, hi, reinterpret_cast<Sums*>(words.data()));
+    }
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t sk = 0; sk < sn; ++sk) {
+      const std::size_t k = static_cast<std::size_t>(sk);
+      const std::size_t own = k / kPairBlock;
+      Sums total{};
+      for (std::size_t b = first_block_covering(k, scratch.block_end); b <= own; ++b)
+        combine(total,
+                reinterpret_cast<const Sums*>(scratch.block_sums[b].data())[k - b * kPairBlock]);
+      finish(k, total);
+    }
+  }
+}
+
 }  // namespace wec::sph

@@ -69,59 +69,32 @@ void pair_loop(const NeighbourList& list, const PairInput& in, const PairModel& 
   constexpr bool drop_near_walls = D == DensityDiffusion::molteni2009;
   const std::size_t n = in.n;
   using Sums = PairSums<Dim>;
-  static_assert(sizeof(Sums) % sizeof(double) == 0);
-  constexpr std::size_t kWords = sizeof(Sums) / sizeof(double);
 
-  // Each unordered pair is evaluated once (the list holds j > i only) and adds to both ends.
-  // Particles are cut into fixed blocks of i, each summing into its own buffer that spans its
-  // i and every j they reach; the buffers are then added up in block order. The blocks do not
-  // depend on the thread count, so neither do the results.
-  const std::size_t blocks = (n + kPairBlock - 1) / kPairBlock;
-  pair_block_ends(list, n, scratch.block_end);
-  const std::ptrdiff_t sblocks = static_cast<std::ptrdiff_t>(blocks);
-  if (scratch.block_sums.size() < blocks) scratch.block_sums.resize(blocks);
-
-#pragma omp parallel if (n > 256)
-  {
-#pragma omp for schedule(dynamic, 1)
-    for (std::ptrdiff_t sb = 0; sb < sblocks; ++sb) {
-      const std::size_t b = static_cast<std::size_t>(sb);
-      const std::size_t lo = b * kPairBlock, hi = std::min(n, lo + kPairBlock);
-      auto& words = scratch.block_sums[b];
-      words.assign((scratch.block_end[b] - lo) * kWords, 0.0);
-      Sums* sums = reinterpret_cast<Sums*>(words.data());  // sums[k - lo] for k in [lo, end)
-
-      pair_block(PairBlock<Dim>{&list, &in, &model, lo, hi, sums, halo ? halo->list : nullptr,
-                                halo ? &halo->fields : nullptr});
-    }
-
-    // add up the blocks covering each particle, in block order
-    const std::ptrdiff_t sn = static_cast<std::ptrdiff_t>(n);
-#pragma omp for schedule(static)
-    for (std::ptrdiff_t sk = 0; sk < sn; ++sk) {
-      const std::size_t k = static_cast<std::size_t>(sk);
-      const std::size_t own = k / kPairBlock;
-      const std::size_t first = first_block_covering(k, scratch.block_end);
-      Sums total{};
-      for (std::size_t b = first; b <= own; ++b) {
-        const Sums& part =
-            reinterpret_cast<const Sums*>(scratch.block_sums[b].data())[k - b * kPairBlock];
+  // Each unordered pair is evaluated once (the list holds j > i only) and adds to both ends, in
+  // the fixed blocks of pair_blocks.hpp: the results do not depend on the thread count.
+  sum_over_pair_blocks<Sums>(
+      list, n, scratch,
+      [&](std::size_t lo, std::size_t hi, Sums* sums) {
+        pair_block(PairBlock<Dim>{&list, &in, &model, lo, hi, sums, halo ? halo->list : nullptr,
+                                  halo ? &halo->fields : nullptr});
+      },
+      [](Sums& total, const Sums& part) {
         total.drho += part.drho;
         total.diff += part.diff;
         total.vmax = std::max(total.vmax, part.vmax);
         for (int d = 0; d < Dim; ++d) total.acc[d] += part.acc[d];
         total.near_wall = std::max(total.near_wall, part.near_wall);
-      }
-      if constexpr (drop_near_walls) {
-        if (total.near_wall > 0.0) total.diff = 0.0;
-      }
-      out.density_rate[k] = total.drho + total.diff;
-      out.viscous_rate[k] = total.vmax;
-      const int kind_k = in.kind[k];
-      const bool force_k = kind_k == kFluid || kind_k == kBody;
-      for (int d = 0; d < Dim; ++d) out.acceleration[k * Dim + d] = force_k ? total.acc[d] : 0.0;
-    }
-  }
+      },
+      [&](std::size_t k, Sums& total) {
+        if constexpr (drop_near_walls) {
+          if (total.near_wall > 0.0) total.diff = 0.0;
+        }
+        out.density_rate[k] = total.drho + total.diff;
+        out.viscous_rate[k] = total.vmax;
+        const int kind_k = in.kind[k];
+        const bool force_k = kind_k == kFluid || kind_k == kBody;
+        for (int d = 0; d < Dim; ++d) out.acceleration[k * Dim + d] = force_k ? total.acc[d] : 0.0;
+      });
 }
 
 template <int Dim, DensityDiffusion D, bool Variable>

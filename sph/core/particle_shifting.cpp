@@ -91,52 +91,31 @@ template <int Dim, bool Weighted>
 void shift_sums(const NeighbourList& list, const PairInput& in, const PairHalo* halo,
                 double dx_over_h, ShiftingScratch& scratch, ShiftSums<Dim>* total) {
   using Sums = ShiftSums<Dim>;
-  constexpr std::size_t kWords = sizeof(Sums) / sizeof(double);
-  const std::size_t n = in.n;
   const ClumpWeight weight(dx_over_h);
   const std::uint32_t* index = list.index.data();
   // the pair loop's fixed blocks (pair_blocks.hpp): the sums do not depend on the thread count
-  const std::size_t blocks = (n + kPairBlock - 1) / kPairBlock;
-  pair_block_ends(list, n, scratch.block_end);
-  if (scratch.block_sums.size() < blocks) scratch.block_sums.resize(blocks);
-  const std::ptrdiff_t sblocks = static_cast<std::ptrdiff_t>(blocks);
-#pragma omp parallel for schedule(dynamic, 1) if (n > 256)
-  for (std::ptrdiff_t sb = 0; sb < sblocks; ++sb) {
-    const std::size_t b = static_cast<std::size_t>(sb);
-    const std::size_t lo = b * kPairBlock, hi = std::min(n, lo + kPairBlock);
-    auto& words = scratch.block_sums[b];
-    words.assign((scratch.block_end[b] - lo) * kWords, 0.0);
-    Sums* sums = reinterpret_cast<Sums*>(words.data());
-    for (std::size_t i = lo; i < hi; ++i) {
-      for (std::size_t k = list.begin[i]; k < list.begin[i + 1]; ++k) {
-        const std::size_t j = index[k];
-        add_pair<true, Weighted, Dim>(in, in, i, j, weight, sums[i - lo], &sums[j - lo]);
-      }
-      if (halo)  // the images add to i only
-        for (std::size_t k = halo->list->begin[i]; k < halo->list->begin[i + 1]; ++k)
-          add_pair<false, Weighted, Dim>(in, halo->fields, i, halo->list->index[k], weight,
-                                         sums[i - lo], nullptr);
-    }
-  }
-  // add up the blocks covering each particle, in block order
-  const std::ptrdiff_t sn = static_cast<std::ptrdiff_t>(n);
-#pragma omp parallel for schedule(static) if (sn > 4096)
-  for (std::ptrdiff_t sk = 0; sk < sn; ++sk) {
-    const std::size_t k = static_cast<std::size_t>(sk);
-    const std::size_t own = k / kPairBlock;
-    const std::size_t first = first_block_covering(k, scratch.block_end);
-    Sums t{};
-    for (std::size_t b = first; b <= own; ++b) {
-      const Sums& part =
-          reinterpret_cast<const Sums*>(scratch.block_sums[b].data())[k - b * kPairBlock];
-      for (int d = 0; d < Dim; ++d) {
-        t.weighted[d] += part.weighted[d];
-        t.grad[d] += part.grad[d];
-      }
-      t.div += part.div;
-    }
-    total[k] = t;
-  }
+  sum_over_pair_blocks<Sums>(
+      list, in.n, scratch.blocks,
+      [&](std::size_t lo, std::size_t hi, Sums* sums) {
+        for (std::size_t i = lo; i < hi; ++i) {
+          for (std::size_t k = list.begin[i]; k < list.begin[i + 1]; ++k) {
+            const std::size_t j = index[k];
+            add_pair<true, Weighted, Dim>(in, in, i, j, weight, sums[i - lo], &sums[j - lo]);
+          }
+          if (halo)  // the images add to i only
+            for (std::size_t k = halo->list->begin[i]; k < halo->list->begin[i + 1]; ++k)
+              add_pair<false, Weighted, Dim>(in, halo->fields, i, halo->list->index[k], weight,
+                                             sums[i - lo], nullptr);
+        }
+      },
+      [](Sums& t, const Sums& part) {
+        for (int d = 0; d < Dim; ++d) {
+          t.weighted[d] += part.weighted[d];
+          t.grad[d] += part.grad[d];
+        }
+        t.div += part.div;
+      },
+      [&](std::size_t k, const Sums& t) { total[k] = t; });
 }
 
 }  // namespace

@@ -63,8 +63,7 @@ struct ShiftingSettings {
 
 // Buffers kept between calls (so a step does not allocate).
 struct ShiftingScratch {
-  std::vector<std::vector<double>> block_sums;
-  std::vector<std::size_t> block_end;
+  PairScratch blocks;         // the pair loop's block buffers (sph/core/pair_blocks.hpp)
   std::vector<double> total;  // per particle: its sums over every block
 };
 
