@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "common/input/parameter_dictionary.hpp"
+#include "tests/sph/cases/dam_break_reference.hpp"
 #include "tests/sph/scene_run.hpp"
 
 using namespace wec::sph;
@@ -288,4 +289,62 @@ TEST(VariableResolution, WedgeDropWithAKeelZoneHasTheUniformFineForce) {
   const auto c = scenetest::wedge_with_a_keel_zone(0.01, 7.6, ms);
   scenetest::expect_zone_force_is_uniform(c, ms, 0.02);
   EXPECT_LT(c.zoned_particles, c.uniform_particles / 2);
+}
+
+// A dam break whose column is half fine, half coarse: the zone (a = 30 dp) holds the column's
+// front half and the floor ahead of it, the back half is at a = 15 dp. The levels are Lagrangian
+// (resolution.hpp), so the coarse water falls onto and pushes the fine water for the whole surge.
+// The front Z = x/a over T = t sqrt(2g/a) in [1, 3] stays within 2% of the uniform a = 30 dp run
+// (measured -0.96% at worst; the uniform a = 15 dp run is -6.0%), the fluid's mass is exact and
+// no particle leaves the tank. A zone that ends at the column's front face instead grades the
+// smoothing length of the very particles that form the front to the coarse one (the last 3 coarse
+// h before a zone's face, graded_smoothing_length): -4.5%, hardly better than all coarse.
+TEST(VariableResolution, DamBreakFrontAcrossTheLevelsIsTheUniformFineOne2D) {
+  scenetest::SingleThread one_thread;
+  constexpr double a = 0.05715, g = 9.81, fine_dp = a / 30;
+  const double t_end = 3.2 / std::sqrt(2.0 * g / a);
+  const std::string text =
+      with_mass_probe(scenetest::read_text(scenetest::case_file("dam_break_2d.toml")));
+  Scene fine = scene_from(text, {fmt::format("domain.dp={}", fine_dp)});
+  Scene coarse = scene_from(text, {fmt::format("domain.dp={}", 2.0 * fine_dp)});
+  // the zone runs to the tank's far wall and lid, so its only face is the column's middle
+  Scene zoned = scene_from(text + zone(fmt::format("[{}, 0.0]", 0.5 * a),
+                                       fmt::format("[{}, {}]", 5.0 * a, 4.0 * a), fine_dp),
+                           {fmt::format("domain.dp={}", 2.0 * fine_dp)});
+  ASSERT_EQ(zoned.simulation->settings().levels, 2);
+  const std::size_t fine_fluid = count_level(*zoned.simulation, 1, true);
+  EXPECT_GT(fine_fluid, 0u);
+  EXPECT_GT(count_level(*zoned.simulation, 0, true), 0u);
+  std::size_t outside = 0;
+  const auto a_run = scenetest::run(fine, t_end, 0.002);
+  const auto b_run = scenetest::run(zoned, t_end, 0.002, [&](const Simulation&) {
+    outside = std::max(outside, scenetest::fluid_outside_tank(zoned, 0.0));
+  });
+  const auto c_run = scenetest::run(coarse, t_end, 0.002);
+  const double T_of_t = std::sqrt(2.0 * g / a);
+  std::vector<double> Ta, Tb, Tc;
+  for (double t : a_run.time) Ta.push_back(t * T_of_t);
+  for (double t : b_run.time) Tb.push_back(t * T_of_t);
+  for (double t : c_run.time) Tc.push_back(t * T_of_t);
+  const auto za = a_run.column("front_x"), zb = b_run.column("front_x"),
+             zc = c_run.column("front_x");
+  double worst = 0.0, worst_coarse = 0.0;
+  for (double T = 1.0; T <= 3.0 + 1e-9; T += 0.1) {
+    const double ref = scenetest::interpolate(Ta, za, T);
+    const double dev = scenetest::interpolate(Tb, zb, T) / ref - 1.0,
+                 dev_c = scenetest::interpolate(Tc, zc, T) / ref - 1.0;
+    worst = std::abs(dev) > std::abs(worst) ? dev : worst;
+    worst_coarse = std::abs(dev_c) > std::abs(worst_coarse) ? dev_c : worst_coarse;
+  }
+  const auto mass = b_run.column("fluid_mass");
+  std::printf(
+      "dam break: uniform a = 30 dp %zu particles; front half fine (a = 30 dp), back half a = 15 "
+      "dp: %zu particles (%zu fine fluid); worst front deviation from the uniform fine run over "
+      "1 <= T <= 3 %+.2f%% (uniform a = 15 dp: %+.2f%%); mass change %.2g of %.6g kg\n",
+      fine.simulation->particles().size(), zoned.simulation->particles().size(), fine_fluid,
+      100 * worst, 100 * worst_coarse, mass.back() - mass.front(), mass.front());
+  EXPECT_LE(std::abs(worst), 0.02);
+  EXPECT_LT(std::abs(worst), 0.5 * std::abs(worst_coarse));
+  EXPECT_LE(std::abs(mass.back() - mass.front()), 1e-9 * mass.front());
+  EXPECT_EQ(outside, 0u);
 }
