@@ -26,13 +26,25 @@ using wec::calibration::clitest::read;
 using wec::calibration::clitest::run_wec;
 using wec::sph::io::testing::TempDir;
 
+namespace {
+
+// `wec spotcheck` of a shipped device file and scene (cases/) at a tiny configuration, dp =
+// 0.2 m, one period averaged, one thread per run, no plot, with `options` (the wave, the end
+// time); results in OUT.
+std::string tiny_spotcheck(const std::string& device, const std::string& scene,
+                           const std::string& options, const std::string& out) {
+  const std::string cases = std::string(WECSPH_SOURCE_DIR) + "/cases/";
+  return "spotcheck " + cases + device + " --scene " + cases + scene + " " + options +
+         " --set domain.dp=0.2 --periods 1 --threads 1 --no-plot --out " + out;
+}
+
+}  // namespace
+
 TEST(WecSpotcheck, RunsSphAtTheRomOptimumAndItsMultiples) {
   TempDir dir("cmd_spotcheck");
   const std::string src = WECSPH_SOURCE_DIR;
-  const std::string args = "spotcheck " + src + "/cases/wavestar_2d.linear-theory.toml --scene " +
-                           src + "/cases/wavestar_pto_2d.toml --H 0.1 --T 1.5 " +
-                           "--set domain.dp=0.2 --end-time 2 --periods 1 --threads 1 --no-plot " +
-                           "--out " + dir.file("sc");
+  const std::string args = tiny_spotcheck("wavestar_2d.linear-theory.toml", "wavestar_pto_2d.toml",
+                                          "--H 0.1 --T 1.5 --end-time 2", dir.file("sc"));
   const std::string log = dir.file("log.txt");
   // the two runs side by side
   ASSERT_EQ(run_wec(args + " --factors 0.5,1 --jobs 2", log), 0) << read(log);
@@ -82,6 +94,12 @@ TEST(WecSpotcheck, RunsSphAtTheRomOptimumAndItsMultiples) {
   EXPECT_DOUBLE_EQ(t["bodies"][0]["prescribed"]["H"].value_or(0.0), 0.1);
   EXPECT_DOUBLE_EQ(t["domain"]["dp"].value_or(0.0), 0.2);
   EXPECT_NE(out.find("SPH ranks C_opt best:"), std::string::npos) << out;
+  // no gauge at the float (x = 5 m) in this scene: no empty tank made, the asked H compared
+  EXPECT_NE(out.find("no empty-tank run: the scene has no wave gauge at the float"),
+            std::string::npos)
+      << out;
+  EXPECT_EQ(json.find("\"incident\""), std::string::npos) << json;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("sc/runs/empty_tank")));
   // 2 s is far too short for a steady wave at the float: said, not hidden
   EXPECT_NE(out.find("WARNING: the averaging window starts"), std::string::npos) << out;
   EXPECT_NE(json.find("\"window_before_steady\": true"), std::string::npos);
@@ -154,6 +172,92 @@ TEST(WecSpotcheck, RunsSphAtTheRomOptimumAndItsMultiples) {
   EXPECT_EQ(run_wec(args + " --factors 0.5,1 --no-run --incident " + empty + " --gauge nope", log),
             2);
   EXPECT_NE(read(log).find("no series 'nope'"), std::string::npos) << read(log);
+}
+
+// Without --incident, a scene with a wave gauge at the float (cases/wavestar_pto_relax_2d.toml:
+// eta_5 at the float's axis, x = 5 m) gets its empty-tank run made as one more job: the same
+// tank, wave, dp and end time without the float; the ROM runs in the wave measured there, as
+// with --incident; the run is reused by the next call. dp = 0.2 m, 4 s, one factor: two short
+// SPH runs (the wave has begun to reach the float).
+TEST(WecSpotcheck, MakesItsOwnEmptyTankRunWhenTheSceneHasAGaugeAtTheFloat) {
+  TempDir dir("cmd_spotcheck_empty");
+  const std::string args =
+      tiny_spotcheck("wavestar_2d_coarse.sph.toml", "wavestar_pto_relax_2d.toml",
+                     "--H 0.1 --T 1.7 --end-time 4 --factors 1 --jobs 2", dir.file("sc"));
+  const std::string log = dir.file("log.txt");
+  ASSERT_EQ(run_wec(args, log), 0) << read(log);
+  const std::string out = read(log);
+  // said, and run as a job like the float's (its own progress line)
+  EXPECT_NE(out.find("incident wave: the empty tank (the scene without 'float'), gauge 'eta_5'"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find("'empty_tank'"), std::string::npos) << out;
+  EXPECT_NE(out.find("incident wave at the float: H "), std::string::npos) << out;
+  const std::string json = read(dir.file("sc/spotcheck.json"));
+  const auto at = json.find("\"incident\"");
+  ASSERT_NE(at, std::string::npos) << json;
+  EXPECT_NE(json.find("\"made_by_spotcheck\": true", at), std::string::npos) << json;
+  EXPECT_NE(json.find("\"gauge\": \"eta_5\"", at), std::string::npos) << json;
+  EXPECT_NE(json.find("sc/runs/empty_tank/run.h5", at), std::string::npos) << json;
+  const double H_in = json_number(json, "H", at);
+  EXPECT_GT(H_in, 0.0);
+  EXPECT_LT(H_in, 0.1);  // the front of the wave
+  EXPECT_NEAR(json_number(json, "H_compared"), H_in, 1e-12);
+  EXPECT_NE(json.find("\"same_window_as_sph\": true"), std::string::npos) << json;
+
+  // the empty tank: the float's scene and edits without the float and its probe
+  const std::string empty_scene = dir.file("sc/runs/scenes/empty_tank.toml");
+  EXPECT_NO_THROW(wec::sph::load_scene(empty_scene)) << read(empty_scene);
+  const toml::table t = toml::parse_file(empty_scene);
+  EXPECT_FALSE(t.contains("bodies")) << t;
+  const auto* probes = t["probes"].as_array();
+  ASSERT_TRUE(probes);
+  bool gauge = false;
+  for (const auto& p : *probes) {
+    EXPECT_FALSE((*p.as_table())["body"]) << *p.as_table();
+    gauge = gauge || (*p.as_table())["name"].value_or(std::string()) == "eta_5";
+  }
+  EXPECT_TRUE(gauge) << t;
+  EXPECT_DOUBLE_EQ(t["effects"]["wave_relaxation_zone"]["H"].value_or(0.0), 0.1);
+  EXPECT_DOUBLE_EQ(t["effects"]["wave_relaxation_zone"]["T"].value_or(0.0), 1.7);
+  EXPECT_DOUBLE_EQ(t["domain"]["dp"].value_or(0.0), 0.2);
+  EXPECT_DOUBLE_EQ(t["time"]["end"].value_or(0.0), 4.0);
+
+  // the same run given as --incident: the same comparison
+  ASSERT_EQ(
+      run_wec(args + " --no-run --incident " + dir.file("sc/runs/empty_tank") + " --gauge eta_5",
+              log),
+      0)
+      << read(log);
+  const std::string given = read(dir.file("sc/spotcheck.json"));
+  EXPECT_EQ(json_number(given, "H_compared"), H_in);
+  EXPECT_EQ(json_number(given, "P_rom", given.find("\"factor\": 1,")),
+            json_number(json, "P_rom", json.find("\"factor\": 1,")));
+  EXPECT_NE(given.find("\"made_by_spotcheck\": false"), std::string::npos) << given;
+
+  // again, SPH not allowed: the empty tank is reused
+  ASSERT_EQ(run_wec(args + " --no-run", log), 0) << read(log);
+  const std::string again = read(dir.file("sc/spotcheck.json"));
+  EXPECT_NE(again.find("\"reused\": true", again.find("\"incident\"")), std::string::npos) << again;
+  EXPECT_EQ(json_number(again, "H_compared"), H_in);
+  // another gauge of the scene: the same run, that gauge's wave
+  ASSERT_EQ(run_wec(args + " --no-run --gauge eta_3", log), 0) << read(log);
+  const std::string eta3 = read(dir.file("sc/spotcheck.json"));
+  EXPECT_NE(eta3.find("\"gauge\": \"eta_3\""), std::string::npos) << eta3;
+  EXPECT_NE(json_number(eta3, "H_compared"), H_in);
+  // --no-incident: no empty tank, the asked H
+  ASSERT_EQ(run_wec(args + " --no-run --no-incident", log), 0) << read(log);
+  const std::string none = read(dir.file("sc/spotcheck.json"));
+  EXPECT_EQ(none.find("\"incident\""), std::string::npos) << none;
+  EXPECT_EQ(json_number(none, "H_compared"), 0.1);
+  // a gauge the scene does not have, or both --incident and --no-incident: exit 2, said why
+  EXPECT_EQ(run_wec(args + " --no-run --gauge nope", log), 2);
+  EXPECT_NE(read(log).find("--gauge nope: "), std::string::npos) << read(log);
+  EXPECT_EQ(run_wec(args + " --no-run --no-incident --gauge eta_5 --incident " +
+                        dir.file("sc/runs/empty_tank"),
+                    log),
+            2);
+  EXPECT_NE(read(log).find("--no-incident and --incident"), std::string::npos) << read(log);
 }
 
 // The device file's end stops reach every SPH run: the derived scenes' PTO has the stops the ROM

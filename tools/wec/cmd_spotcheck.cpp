@@ -9,7 +9,9 @@
 // zone's H = 0.25 m, T = 2.3 s wave arrives at the float 4% high, 8% in power). With --incident
 // (an empty-tank run of the same tank and wave) the ROM is driven by the height measured there at
 // the float position, as the calibration referred the excitation to it, and the differences are
-// taken against that.
+// taken against that. Without --incident, when the scene has a wave gauge at the float (or
+// --gauge names one), the command makes that empty-tank run itself, one more job beside the
+// float runs: the scene with the same edits, without the float and its probes.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -19,6 +21,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -58,7 +61,7 @@ struct SpotcheckOptions {
   std::vector<std::string> device_sets, scene_sets;
   std::vector<double> factors{0.5, 1.0, 2.0};
   int periods = 3, threads = 1, jobs = 1;
-  bool no_run = false, no_plot = false;
+  bool no_run = false, no_plot = false, no_incident = false;
   ExecutorOptions executor;
 };
 
@@ -76,6 +79,76 @@ const toml::table* named(const toml::table& root, const std::string& array,
   return nullptr;
 }
 
+// The float's vertical axis: the horizontal coordinates of its sphere centre (x in 2D; x, y in
+// 3D), where a gauge in the empty tank measures the wave the float meets. Empty when the scene
+// does not say.
+std::vector<double> float_axis(const toml::table& scene, const std::string& float_body) {
+  const auto* body = named(scene, "bodies", float_body);
+  const auto* centre = body ? (*body)["sphere_centre"].as_array() : nullptr;
+  std::vector<double> axis;
+  if (centre)
+    for (std::size_t i = 0; i + 1 < centre->size(); ++i) axis.push_back((*centre)[i].value_or(0.0));
+  return axis;
+}
+
+bool is_gauge(const toml::table& probe) {
+  return probe["kind"].value_or(std::string()) == "surface_elevation";
+}
+
+// The scene's wave gauge at the float: the surface-elevation probe nearest the float's axis,
+// within half a particle spacing of it; empty when there is none.
+std::string float_gauge(const toml::table& scene, const std::string& float_body, double dp) {
+  const std::vector<double> axis = float_axis(scene, float_body);
+  std::string best;
+  double best_distance = 0.5 * dp;
+  if (const auto* probes = scene["probes"].as_array(); probes && !axis.empty())
+    for (const auto& n : *probes) {
+      const auto* probe = n.as_table();
+      const auto* at = probe ? (*probe)["position"].as_array() : nullptr;
+      if (!at || !is_gauge(*probe) || at->size() != axis.size()) continue;
+      double d2 = 0;
+      for (std::size_t i = 0; i < axis.size(); ++i)
+        d2 += std::pow((*at)[i].value_or(std::nan("")) - axis[i], 2);
+      if (std::sqrt(d2) <= best_distance) {
+        best_distance = std::sqrt(d2);
+        best = (*probe)["name"].value_or(std::string());
+      }
+    }
+  return best;
+}
+
+// The empty tank of a spot-check: the scene with the edits of every run but the float's (its PTO
+// damping and end stops), without the float and the probes of it. The text starts with the
+// derived scene's comments (source and edits) and says what was taken out.
+std::string empty_tank_text(const std::string& scene_file, const std::vector<std::string>& edits,
+                            const std::string& float_body) {
+  const std::string derived = calibration::edited_scene_text(scene_file, edits);
+  toml::table scene = toml::parse(derived);
+  if (auto* bodies = scene["bodies"].as_array()) {
+    for (std::size_t i = bodies->size(); i-- > 0;)
+      if (const auto* b = bodies->get(i)->as_table();
+          b && (*b)["name"].value_or(std::string()) == float_body)
+        bodies->erase(bodies->cbegin() + static_cast<std::ptrdiff_t>(i));
+    if (bodies->empty()) scene.erase("bodies");
+  }
+  if (auto* probes = scene["probes"].as_array())
+    for (std::size_t i = probes->size(); i-- > 0;)
+      if (const auto* p = probes->get(i)->as_table();
+          p && (*p)["body"].value_or(std::string()) == float_body)
+        probes->erase(probes->cbegin() + static_cast<std::ptrdiff_t>(i));
+  std::size_t header = 0;  // the leading comment lines
+  while (header < derived.size() && derived[header] == '#') {
+    const auto eol = derived.find('\n', header);
+    header = eol == std::string::npos ? derived.size() : eol + 1;
+  }
+  std::ostringstream out;
+  out << derived.substr(0, header)
+      << fmt::format("# and without the body '{}' and its probes: wec spotcheck's empty tank\n",
+                     float_body)
+      << toml::toml_formatter(scene) << "\n";
+  return out.str();
+}
+
 // When the incident wave has reached the float: wave-maker ramp + travel at the group velocity
 // (the float's start-up transient then needs about 2 T more). 0 when the scene does not say
 // where the wave maker and the float are.
@@ -85,7 +158,8 @@ double wave_arrival(const toml::table& scene, const SpotcheckOptions& o, double 
   const auto* paddle = named(scene, "bodies", o.paddle);
   if (!body || (!zone && !paddle)) return 0.0;
   const double x_maker = zone ? (*zone)["end"].value_or(0.0) : (*paddle)["upper"][0].value_or(0.0);
-  const double x_float = (*body)["sphere_centre"][0].value_or(x_maker);
+  const std::vector<double> axis = float_axis(scene, o.float_body);
+  const double x_float = axis.empty() ? x_maker : axis[0];
   // the same defaults as the scene reader's
   const double ramp =
       (zone ? (*zone)["ramp_periods"].value_or(sph::relaxation_zone_default_ramp_periods)
@@ -220,19 +294,22 @@ int spotcheck(const SpotcheckOptions& o) {
   double steady = 0.0, arrival = 0.0, dp = 0.0;  // the same for every point
   const toml::table source_scene = toml::parse_file(o.scene);
   const std::vector<std::string> stops = end_stop_edits(problem.model().pto(), o.float_body);
+  // the edits of every run (the empty tank's too): the wave and the end time
+  std::vector<std::string> tank_edits = wave_maker_edits(source_scene, o.paddle, o.H, o.T);
+  if (o.end_time > 0) tank_edits.push_back(fmt::format("time.end={:g}", o.end_time));
+  toml::table scene;  // the float runs' scene but for the PTO damping
   // the scenes first (a scene error stops the command before any SPH), then the runs
   for (double f : o.factors) {
     const double C = opt.C_opt * f;
     std::vector<std::string> edits = o.scene_sets;
     edits.push_back(fmt::format("bodies.{}.pto.C={:.6g}", o.float_body, C));
     edits.insert(edits.end(), stops.begin(), stops.end());
-    for (auto& e : wave_maker_edits(source_scene, o.paddle, o.H, o.T)) edits.push_back(e);
-    if (o.end_time > 0) edits.push_back(fmt::format("time.end={:g}", o.end_time));
+    edits.insert(edits.end(), tank_edits.begin(), tank_edits.end());
     const std::string tag = fmt::format("C{:.4g}", C);
     const std::string scene_file = (fs::path(runs) / "scenes" / (tag + ".toml")).string();
     const std::string text = calibration::edited_scene_text(o.scene, edits);
     calibration::write_if_changed(scene_file, text);
-    const toml::table scene = toml::parse(text);
+    scene = toml::parse(text);
     if (!named(scene, "bodies", o.float_body) ||
         !(*named(scene, "bodies", o.float_body))["pto"].as_table())
       throw input::InputError(fmt::format("{}: no body '{}' with a [bodies.pto] table (--float)",
@@ -250,13 +327,46 @@ int spotcheck(const SpotcheckOptions& o) {
     points.push_back(Point{f, C, P, P, 0, 0, 0, 0, 0, false, (fs::path(runs) / tag).string(),
                            scene_file, "", 0});
   }
+  // ---- the incident wave: --incident, or an empty-tank run made here, one more job, when the
+  // scene has a gauge at the float or --gauge names one ----
+  if (o.no_incident && !o.incident.empty())
+    throw input::InputError("--no-incident and --incident: give one or the other");
   std::optional<calibration::RunRecord> incident;
-  if (!o.incident.empty()) incident = incident_run(o, dp);
+  std::string gauge = o.gauge;
+  std::optional<calibration::RunRequest> empty_tank;
+  if (!o.incident.empty()) {
+    incident = incident_run(o, dp);
+  } else if (!o.no_incident) {
+    if (gauge.empty()) {
+      gauge = float_gauge(scene, o.float_body, dp);
+    } else if (const auto* probe = named(scene, "probes", gauge); !probe || !is_gauge(*probe)) {
+      throw input::InputError(fmt::format(
+          "--gauge {}: {} has no surface_elevation probe of that name (the empty tank's gauge "
+          "at the float)",
+          gauge, o.scene));
+    }
+    if (gauge.empty()) {
+      fmt::print(
+          "  no empty-tank run: the scene has no wave gauge at the float (--gauge names one); "
+          "P_rom is the ROM in the asked H\n");
+    } else {
+      const std::string file = (fs::path(runs) / "scenes" / "empty_tank.toml").string();
+      std::vector<std::string> edits = o.scene_sets;
+      edits.insert(edits.end(), tank_edits.begin(), tank_edits.end());
+      calibration::write_if_changed(file, empty_tank_text(o.scene, edits, o.float_body));
+      empty_tank =
+          calibration::RunRequest{"'empty_tank'", file, (fs::path(runs) / "empty_tank").string()};
+      fmt::print("  incident wave: the empty tank (the scene without '{}'), gauge '{}'\n",
+                 o.float_body, gauge);
+    }
+  }
   // up to --jobs runs side by side, each its own `wec run` process, or one Slurm job array
   std::vector<calibration::RunRequest> requests;
   for (const Point& p : points)
     requests.push_back({"'" + fs::path(p.dir).filename().string() + "'", p.scene, p.dir});
+  if (empty_tank) requests.push_back(*empty_tank);
   const auto outcomes = batch(requests, 0.0, false, version, std::cout);
+  if (empty_tank) incident = outcomes.back().record;
   std::vector<calibration::RunRecord> records;
   for (std::size_t k = 0; k < points.size(); ++k) {
     records.push_back(outcomes[k].record);
@@ -296,9 +406,9 @@ int spotcheck(const SpotcheckOptions& o) {
     same_window = t.front() <= p.t0 + 1e-9 && t.back() >= p.t1 - 0.01 * o.T;
     delivered = same_window
                     ? calibration::measure_wave_height(
-                          *incident, o.gauge, o.T, std::max(t.front(), t1 - p.periods * o.T), t1)
+                          *incident, gauge, o.T, std::max(t.front(), t1 - p.periods * o.T), t1)
                     : calibration::measure_wave_height(
-                          *incident, o.gauge, o.T,
+                          *incident, gauge, o.T,
                           std::max({t.front(), arrival, t.back() - o.periods * o.T}), t.back());
     H_compared = delivered.height;
     const rom::RegularPowerProblem at_float(device, fid, H_compared, o.T);
@@ -312,8 +422,8 @@ int spotcheck(const SpotcheckOptions& o) {
     fmt::print(
         "  incident wave at the float: H {:.4g} m (asked {:g} m), '{}' of {} over [{:.2f}, "
         "{:.2f}] s ({} T, {}; first-harmonic residual {:.3g}); P_rom is the ROM in that wave\n",
-        delivered.height, o.H, o.gauge, incident->file, delivered.window.begin,
-        delivered.window.end, delivered.periods,
+        delivered.height, o.H, gauge, incident->file, delivered.window.begin, delivered.window.end,
+        delivered.periods,
         same_window ? "the SPH averaging window" : "the incident run's last periods",
         delivered.residual);
   const bool ranks_best = best == at_opt;
@@ -383,7 +493,9 @@ int spotcheck(const SpotcheckOptions& o) {
     j.set("incident",
           Json::object()
               .set("run", incident->file)
-              .set("gauge", o.gauge)
+              .set("made_by_spotcheck", empty_tank.has_value())
+              .set("reused", empty_tank && outcomes.back().reused)
+              .set("gauge", gauge)
               .set("H", delivered.height)
               .set("window", std::vector<double>{delivered.window.begin, delivered.window.end})
               .set("periods", delivered.periods)
@@ -457,8 +569,13 @@ void register_spotcheck_commands(CLI::App& app) {
   c->add_option("--incident", o->incident,
                 "an empty-tank run (folder or run.h5) of the same tank and wave: the ROM is "
                 "driven by the wave height measured there at --gauge, the wave SPH delivers at "
-                "the float (default: the asked H)");
-  c->add_option("--gauge", o->gauge, "the --incident run's wave gauge at the float position");
+                "the float (default: the empty tank made here, when the scene has a wave gauge "
+                "at the float; else the asked H)");
+  c->add_option("--gauge", o->gauge,
+                "the wave gauge at the float position: of the --incident run, or of the scene, "
+                "for the empty tank made here (default: the scene's surface_elevation probe "
+                "within dp/2 of the float's axis)");
+  c->add_flag("--no-incident", o->no_incident, "no empty-tank run: the ROM runs in the asked H");
   c->add_option("--float", o->float_body, "the scene's PTO body")->capture_default_str();
   c->add_option("--paddle", o->paddle, "the scene's wave paddle (scenes without a relaxation zone)")
       ->capture_default_str();
