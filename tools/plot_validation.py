@@ -9,14 +9,18 @@
   plot_validation.py zhao RUN_DIR... [--label ... --out fig.png]
       wedge V(t), force on 0.2 m vs the Zhao 1996 data (measured and the paper's 2-D nonlinear)
   plot_validation.py forced RUN_DIR... [--body float --settle-periods 2 --periods 2 --with-gravity
-                                        --fit-stiffness]
+                                        --fit-stiffness --wec build/tools/wec]
       forced pitch runs: first-harmonic impedance Z = R1/Θ of the fluid moment (R = -M_fluid):
       B_eq = Im Z / ω (free of any hydrostatic model: the static moment is in phase with θ) and
-      Re Z = K_static - ω² I_a, before `wec calibrate` has the whole plan
+      Re Z = K_static - ω² I_a, before `wec calibrate` has the whole plan; the period is the
+      run's scene's (`wec scene show RUN --key bodies.BODY.prescribed.period`, its --set edits
+      applied)
 Prints one line per number; writes a PNG if --out is given.
 """
 import argparse
+import json
 import os
+import subprocess
 import sys
 
 import h5py
@@ -213,22 +217,20 @@ def zhao(a):
         fig.savefig(a.out, dpi=120)
 
 
+def scene_value(wec, run, key):
+    """A value of the scene a run ran, its `wec run --set` edits applied: `wec scene show` (the
+    edit syntax has one implementation, the C++ one)."""
+    r = subprocess.run([wec, "scene", "show", run, "--key", key, "--json"], capture_output=True,
+                       text=True)
+    if r.returncode != 0:
+        sys.exit(f"{run}: {r.stderr.strip() or f'{wec} scene show failed ({r.returncode})'}")
+    return json.loads(r.stdout)
+
+
 def forced(a):
-    import tomllib
     rows = []
     for run in a.run:
-        with h5py.File(os.path.join(run, "run.h5"), "r") as f:
-            f_text = f.attrs["scene"]
-            f_text = f_text.decode() if isinstance(f_text, bytes) else f_text
-            scene = tomllib.loads(f_text)
-        body = next(b for b in scene["bodies"] if b.get("name") == a.body) if isinstance(
-            scene["bodies"], list) else scene["bodies"][a.body]
-        T = float(body["prescribed"]["period"])
-        # a `wec run --set` override is kept in the stored text as a "# --set KEY=VALUE" line
-        key = f"# --set bodies.{a.body}.prescribed.period="
-        for line in f_text.splitlines():
-            if line.startswith(key):
-                T = float(line[len(key):])
+        T = float(scene_value(a.wec, run, f"bodies.{a.body}.prescribed.period"))
         s = series(run)
         t, th, m = s["time"], s[a.body + ".theta"], s[a.body + ".moment_fluid"]
         if a.with_gravity:
@@ -291,6 +293,8 @@ def main():
     fo.add_argument("--periods", type=float, default=2.0, help="window length (periods)")
     fo.add_argument("--with-gravity", action="store_true", help="moment_fluid + moment_gravity")
     fo.add_argument("--fit-stiffness", action="store_true", help="fit Re Z = K - w^2 A over the runs")
+    fo.add_argument("--wec", default=os.path.join(os.path.dirname(__file__), "..", "build", "tools", "wec"),
+                    help="the wec executable (reads the runs' scenes: wec scene show)")
     a = p.parse_args()
     {"wave-tank": wave_tank, "decay": decay, "zhao": zhao, "forced": forced}[a.what](a)
 

@@ -113,13 +113,10 @@ toml::table parse_value(const std::string& value, const std::string& origin) {
 
 }  // namespace
 
-void apply_edit(toml::table& root, const std::string& assignment, MissingTables missing,
-                const std::string& origin, const std::string& file) {
-  const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw InputError(fmt::format("{}: expected KEY=VALUE or KEY+=VALUE", origin));
-  const bool append = assignment[eq - 1] == '+';
-  const std::string key = assignment.substr(0, append ? eq - 1 : eq);
+namespace {
+
+// The parts of a dotted key ("bodies.float.pto.C").
+std::vector<std::string> key_parts(const std::string& key, const std::string& origin) {
   std::vector<std::string> parts;
   for (std::size_t start = 0;;) {
     const auto dot = key.find('.', start);
@@ -128,7 +125,13 @@ void apply_edit(toml::table& root, const std::string& assignment, MissingTables 
     if (dot == std::string::npos) break;
     start = dot + 1;
   }
-  // walk to the table that holds the last part
+  return parts;
+}
+
+// The table that holds the last part of a key: walks the tables (and elements of arrays of
+// tables) the other parts name, making the missing ones when `missing` says so.
+toml::table* holder(toml::table& root, const std::vector<std::string>& parts, MissingTables missing,
+                    const std::string& origin, const std::string& file) {
   toml::table* table = &root;
   std::string walked;
   for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
@@ -150,6 +153,20 @@ void apply_edit(toml::table& root, const std::string& assignment, MissingTables 
       throw InputError(fmt::format("{}: '{}' is not a table", origin, walked));
     }
   }
+  return table;
+}
+
+}  // namespace
+
+void apply_edit(toml::table& root, const std::string& assignment, MissingTables missing,
+                const std::string& origin, const std::string& file) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError(fmt::format("{}: expected KEY=VALUE or KEY+=VALUE", origin));
+  const bool append = assignment[eq - 1] == '+';
+  const std::string key = assignment.substr(0, append ? eq - 1 : eq);
+  const std::vector<std::string> parts = key_parts(key, origin);
+  toml::table* table = holder(root, parts, missing, origin, file);
   toml::table parsed = parse_value(assignment.substr(eq + 1), origin);
   toml::node& value = *parsed.get("v");
   if (append) {
@@ -159,6 +176,17 @@ void apply_edit(toml::table& root, const std::string& assignment, MissingTables 
   } else {
     table->insert_or_assign(parts.back(), std::move(value));
   }
+}
+
+const toml::node& find_key(const toml::table& root, const std::string& key,
+                           const std::string& origin, const std::string& file) {
+  const std::vector<std::string> parts = key_parts(key, origin);
+  // MissingTables::refuse: the walk only reads
+  const toml::table* table =
+      holder(const_cast<toml::table&>(root), parts, MissingTables::refuse, origin, file);
+  const toml::node* node = table->get(parts.back());
+  if (!node) throw InputError(fmt::format("{}: there is no key '{}' in {}", origin, key, file));
+  return *node;
 }
 
 void Dictionary::set(const std::string& assignment) {

@@ -97,6 +97,12 @@ enum class MissingTables { refuse, create };
 void apply_edit(toml::table& root, const std::string& assignment, MissingTables missing,
                 const std::string& origin, const std::string& file);
 
+// The value KEY names in `root`, in apply_edit's key syntax (the same walk: a table's key, an
+// array of tables' element by name or index); throws InputError starting with `origin` when a
+// part does not exist (`file` names the input).
+const toml::node& find_key(const toml::table& root, const std::string& key,
+                           const std::string& origin, const std::string& file);
+
 // A text as Dictionary::text() stores it (run.h5 `scene`), split back into the input's own text
 // and the `--set` edits appended to it: the trailing "# --set KEY=VALUE" lines, in order.
 struct StoredText {

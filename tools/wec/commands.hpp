@@ -8,6 +8,7 @@ void register_rom_commands(CLI::App& app);          // optimise, sweep, power-ma
 void register_calibration_commands(CLI::App& app);  // calibrate (cmd_calibrate.cpp)
 void register_spotcheck_commands(CLI::App& app);    // spotcheck (cmd_spotcheck.cpp)
 void register_study_commands(CLI::App& app);        // study accuracy (cmd_study.cpp)
+void register_scene_commands(CLI::App& app);        // scene show (cmd_scene.cpp)
 }  // namespace wec::cli
 
 // Convention for command callbacks: bad input -> print the InputError's one line to stderr and

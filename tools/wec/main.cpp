@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   wec::cli::register_calibration_commands(app);
   wec::cli::register_spotcheck_commands(app);
   wec::cli::register_study_commands(app);
+  wec::cli::register_scene_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

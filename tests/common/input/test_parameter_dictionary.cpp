@@ -155,3 +155,30 @@ TEST(ParameterDictionary, StoredTextGivesBackTheInputAndItsEdits) {
   EXPECT_NE(error_of([&] { d->set("domain.dp=0.1\n[x]"); }).find("an edit is one line"),
             std::string::npos);
 }
+
+// find_key reads a value by the edits' key syntax (the same walk as apply_edit): a table's key,
+// an element of an array of tables by name or index; a missing part is an InputError naming it.
+TEST(ParameterDictionary, FindKeyReadsWhatAnEditWouldWrite) {
+  toml::table root = toml::parse(
+      "[domain]\ndp = 0.1\n[[bodies]]\nname = \"float\"\n[bodies.prescribed]\nperiod = 2.0\n"
+      "[[probes]]\nkind = \"energy\"\n");
+  wec::input::apply_edit(root, "bodies.float.prescribed.period=1.25",
+                         wec::input::MissingTables::refuse, "edit", "t.toml");
+  auto key = [&](const std::string& k) -> const toml::node& {
+    return wec::input::find_key(root, k, "--key " + k, "t.toml");
+  };
+  EXPECT_EQ(key("bodies.float.prescribed.period").value_or(0.0), 1.25);
+  EXPECT_EQ(key("bodies.0.prescribed.period").value_or(0.0), 1.25);
+  EXPECT_EQ(key("domain.dp").value_or(0.0), 0.1);
+  EXPECT_EQ(key("probes.0.kind").value_or(std::string()), "energy");
+  EXPECT_TRUE(key("domain").is_table());
+  EXPECT_TRUE(key("probes").is_array());
+  EXPECT_NE(error_of([&] { key("domain.h"); }).find("--key domain.h: there is no key 'domain.h'"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { key("bodies.wedge.mass"); }).find("no element named 'wedge'"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { key("time.end"); }).find("there is no table 'time' in t.toml"),
+            std::string::npos);
+  // a read makes nothing
+  EXPECT_FALSE(root.contains("time"));
+}
