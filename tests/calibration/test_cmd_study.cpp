@@ -24,6 +24,19 @@ using wec::calibration::clitest::read;
 using wec::calibration::clitest::run_wec;
 using wec::sph::io::testing::TempDir;
 
+namespace {
+
+// `wec study accuracy` on the coarse 2D free decay (cases/wavestar_decay_2d.toml at dp 0.25, 0.2
+// and 0.14 m, 3.5 s, no wave runs) with the options `extra`, writing OUT and the markdown DOC.
+std::string decay_study(const std::string& extra, const std::string& out, const std::string& doc) {
+  return "study accuracy --device " WECSPH_SOURCE_DIR
+         "/cases/wavestar_2d.linear-theory.toml --decay-scene " WECSPH_SOURCE_DIR
+         "/cases/wavestar_decay_2d.toml --dp 0.25,0.2,0.14 --decay-end 3.5 --no-wave " +
+         extra + " --out " + out + " --doc " + doc;
+}
+
+}  // namespace
+
 TEST(WecStudyAccuracy, RomFidelityLevelsAgainstASpotcheck) {
   TempDir dir("cmd_study");
   const std::string dev = WECSPH_SOURCE_DIR "/cases/wavestar_2d.linear-theory.toml";
@@ -74,12 +87,7 @@ TEST(WecStudyAccuracy, RomFidelityLevelsAgainstASpotcheck) {
 TEST(WecStudyAccuracy, DecayStudyReportsPeriodDampingAndTheirLimits) {
   TempDir dir("cmd_study_decay");
   const std::string out = dir.file("acc");
-  const std::string cmd =
-      "study accuracy --device " WECSPH_SOURCE_DIR
-      "/cases/wavestar_2d.linear-theory.toml --decay-scene " WECSPH_SOURCE_DIR
-      "/cases/wavestar_decay_2d.toml --dp 0.25,0.2,0.14 --decay-end 3.5 --no-wave "
-      "--reference-period 1.9 --out " +
-      out + " --doc " + dir.file("ACCURACY_2D.md");
+  const std::string cmd = decay_study("--reference-period 1.9", out, dir.file("ACCURACY_2D.md"));
   ASSERT_EQ(run_wec(cmd, dir.file("log.txt")), 0) << read(dir.file("log.txt"));
   const std::string md = read(dir.file("ACCURACY_2D.md"));
   EXPECT_NE(md.find("### Free-decay natural period"), std::string::npos) << md;
@@ -117,14 +125,11 @@ TEST(WecStudyAccuracy, DecayStudyReportsPeriodDampingAndTheirLimits) {
 TEST(WecStudyAccuracy, ForcedStudyReportsTheOptimumDampingPerDp) {
   TempDir dir("cmd_study_forced");
   const std::string out = dir.file("acc");
-  const std::string cmd =
-      "study accuracy --device " WECSPH_SOURCE_DIR
-      "/cases/wavestar_2d.linear-theory.toml --decay-scene " WECSPH_SOURCE_DIR
-      "/cases/wavestar_decay_2d.toml --dp 0.25,0.2,0.14 --decay-end 3.5 --no-wave "
-      "--forced-scene " WECSPH_SOURCE_DIR
-      "/cases/wavestar_forced_2d.toml --forced-T 2.0 --forced-amplitude 0.1 "
-      "--forced-dp 0.25,0.2,0.14 --reference-c-opt 2e4 --out " +
-      out + " --doc " + dir.file("ACCURACY_2D.md");
+  const std::string cmd = decay_study("--forced-scene " WECSPH_SOURCE_DIR
+                                      "/cases/wavestar_forced_2d.toml --forced-T 2.0 "
+                                      "--forced-amplitude 0.1 --forced-dp 0.25,0.2,0.14 "
+                                      "--reference-c-opt 2e4",
+                                      out, dir.file("ACCURACY_2D.md"));
   ASSERT_EQ(run_wec(cmd, dir.file("log.txt")), 0) << read(dir.file("log.txt"));
   const std::string md = read(dir.file("ACCURACY_2D.md"));
   EXPECT_NE(md.find("### Forced pitch in still water"), std::string::npos) << md;

@@ -686,6 +686,16 @@ int study_accuracy(const StudyOptions& o) {
   return 0;
 }
 
+// An option of one positive number, its default shown.
+void add_positive(CLI::App* c, const std::string& name, double& value, const std::string& help) {
+  c->add_option(name, value, help)->check(CLI::PositiveNumber)->capture_default_str();
+}
+
+// An option counting wave or forcing periods (1 to 100), its default shown.
+void add_period_count(CLI::App* c, const std::string& name, int& value, const std::string& help) {
+  c->add_option(name, value, help)->check(CLI::Range(1, 100))->capture_default_str();
+}
+
 }  // namespace
 
 void register_study_commands(CLI::App& app) {
@@ -730,29 +740,17 @@ void register_study_commands(CLI::App& app) {
   c->add_option("--forced-set", o->forced_sets, "scene edit for the forced runs (KEY=VALUE)");
   add_number_list(c, "--forced-dp", o->forced_dps,
                   "spacings of the forced runs (default: --dp; comma-separated)");
-  c->add_option("--forced-T", o->forced_T, "forcing period, s")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  c->add_option("--forced-amplitude", o->forced_amplitude, "pitch amplitude, rad")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  c->add_option("--forced-settle-periods", o->forced_settle_periods,
-                "periods left out before the projection (the ramp is one)")
-      ->check(CLI::Range(1, 100))
-      ->capture_default_str();
-  c->add_option("--forced-periods", o->forced_periods, "periods projected")
-      ->check(CLI::Range(1, 100))
-      ->capture_default_str();
+  add_positive(c, "--forced-T", o->forced_T, "forcing period, s");
+  add_positive(c, "--forced-amplitude", o->forced_amplitude, "pitch amplitude, rad");
+  add_period_count(c, "--forced-settle-periods", o->forced_settle_periods,
+                   "periods left out before the projection (the ramp is one)");
+  add_period_count(c, "--forced-periods", o->forced_periods, "periods projected");
   c->add_option("--plan", o->plan,
                 "a calibration plan to make at each --plan-dp: the ROM's answer against dp");
   add_number_list(c, "--plan-dp", o->plan_dps,
                   "spacings of the plan (default: --dp; comma-separated)");
-  c->add_option("--plan-H", o->plan_H, "regular wave height of the plan's optimum, m")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  c->add_option("--plan-T", o->plan_T, "regular wave period of the plan's optimum, s")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  add_positive(c, "--plan-H", o->plan_H, "regular wave height of the plan's optimum, m");
+  add_positive(c, "--plan-T", o->plan_T, "regular wave period of the plan's optimum, s");
   c->add_option("--reference-c-opt", o->reference_c_opt,
                 "a published optimum damping at the forcing period to set the limit beside, N·s/m "
                 "(e.g. 2e4, the seed's)");
