@@ -56,11 +56,12 @@ TEST(EndToEnd2D, CalibratedRomPredictsTheSphPowerAtItsOptimum) {
 
   // ROM optimum -> SPH at that damping, in a wave at a calibrated period
   // (the plan's tank: 1.5 m deep, waves from a relaxation zone, so that no paddle reflects the
-  // float's waves back at it, which the ROM's open sea does not do)
+  // float's waves back at it, which the ROM's open sea does not do); in the wave asked for
+  // (--no-incident: no empty-tank run of its own, the criterion and the cost as they were)
   const std::string args = "spotcheck " + device + " --scene " + src +
                            "/cases/wavestar_pto_relax_2d.toml --wave regular --H 0.1 --T 2.4 " +
-                           "--factors 1 --end-time 17.2 --periods 2 --threads 1 --no-plot --out " +
-                           dir.file("sc");
+                           "--factors 1 --end-time 17.2 --periods 2 --threads 1 --no-incident " +
+                           "--no-plot --out " + dir.file("sc");
   const std::string sc_log = dir.file("spotcheck.txt");
   ASSERT_EQ(run_wec(args, sc_log), 0) << read(sc_log);
   const std::string json = read(dir.file("sc/spotcheck.json"));

@@ -193,10 +193,12 @@ TEST(SlurmSpotcheck, ATaskStoppedAtItsTimeLimitContinuesFromItsCheckpoint) {
   start_slurm(dir);
   const std::string src = WECSPH_SOURCE_DIR;
   // one SPH run of the shipped 2D spot-check tank at dp = 0.1 m, 100 s simulated: several
-  // minutes of wall, past a 1 min limit (enforced within 30 s of it)
+  // minutes of wall, past a 1 min limit (enforced within 30 s of it); --no-incident: without it
+  // the empty tank would be a second task of the array
   const std::string cmd = "spotcheck " + src + "/cases/wavestar_2d_coarse.sph.toml --scene " + src +
                           "/cases/wavestar_pto_relax_2d.toml --wave regular --H 0.1 --T 2.4 "
-                          "--factors 1 --end-time 100 --periods 2 --threads 1 --no-plot --out " +
+                          "--factors 1 --end-time 100 --periods 2 --threads 1 --no-incident "
+                          "--no-plot --out " +
                           dir.file("sc") + " --executor slurm --poll 2";
   const std::string log1 = dir.file("first.txt");
   EXPECT_EQ(run_wec(cmd + " --sbatch '--time=1'", log1), 1) << read(log1);
