@@ -17,6 +17,7 @@
 
 #include "calibration/calibration_error.hpp"
 #include "calibration/scene_edit.hpp"
+#include "sph/scene/float_device.hpp"
 #include "sph/scene/scene.hpp"
 
 namespace wec::calibration {
@@ -25,12 +26,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// A scene's text as `wec run` stores it: each float's device file written in.
 std::string read_text(const std::string& file) {
   std::ifstream in(file);
   if (!in) throw CalibrationError(fmt::format("{}: cannot open scene file", file));
   std::stringstream ss;
   ss << in.rdbuf();
-  return ss.str();
+  return sph::with_device_files_inline(ss.str(), file);
 }
 
 // TOML values equal as a scene reader sees them: an integer and a float of the same value are
@@ -91,14 +93,66 @@ std::string particle_mismatch(const RunRecord& rec, const std::string& scene_fil
       rec.initial_particles, built);
 }
 
+// Runs made before a float took its numbers from its device (wec at e81b06c and older) stored
+// them as body keys: radius, cylinder_height, sphere_centre, arm_hinge, mass, cog, inertia, the
+// hinge again as the `point` of [bodies.hinge] or of a prescribed rotation, and the PTO's ends
+// as `support` and `arm_point`, points of the scene's dim components. `scene` with its floats'
+// device tables spelled that way, so that such a run compares with it by its values.
+toml::table floats_spelled_before_devices(toml::table scene) {
+  const bool two_d = scene["domain"]["dim"].value_or(0) == 2;
+  auto* bodies = scene["bodies"].as_array();
+  if (!bodies) return scene;
+  for (auto& b : *bodies) {
+    auto* body = b.as_table();
+    if (!body || (*body)["shape"].value_or(std::string()) != "float") continue;
+    const toml::table* device = (*body)["device"].as_table();
+    if (!device) continue;
+    // a value of the device as the body key `key` of `into` (unless `into` gives it already)
+    auto put = [&](toml::table& into, const char* key, const char* device_key, bool point) {
+      const toml::node* v = device->get(device_key);
+      if (!v || into.contains(key)) return;
+      const toml::array* a = v->as_array();
+      if (point && two_d && a && a->size() == 3) {
+        toml::array xz;
+        xz.push_back(*a->get(0));
+        xz.push_back(*a->get(2));
+        into.insert(key, std::move(xz));
+      } else {
+        into.insert(key, *v);
+      }
+    };
+    toml::table& f = *body;
+    put(f, "radius", "radius", false);
+    put(f, "cylinder_height", "cylinder_height", false);
+    put(f, "sphere_centre", "sphere_centre", true);
+    put(f, "arm_hinge", "hinge", true);
+    put(f, "mass", "mass", false);
+    put(f, "cog", "cog", true);
+    put(f, "inertia", "inertia_cog", false);
+    const std::string motion = f["motion"].value_or(std::string("fixed"));
+    if (auto* h = f["hinge"].as_table(); h && motion == "hinge") put(*h, "point", "hinge", true);
+    if (auto* p = f["prescribed"].as_table();
+        p && motion == "prescribed" && (*p)["kind"].value_or(std::string()) == "rotation")
+      put(*p, "point", "hinge", true);
+    if (auto* pto = f["pto"].as_table();
+        pto && (*pto)["kind"].value_or(std::string("linear")) == "linear") {
+      put(*pto, "support", "pto_fixed", true);
+      put(*pto, "arm_point", "pto_arm", true);
+    }
+    f.erase("device");
+  }
+  return scene;
+}
+
 }  // namespace
 
 bool same_scene(const std::string& stored, const std::string& file_text) {
   if (stored == file_text) return true;
   if (stored.find("# --set ") != std::string::npos) return false;
   try {
-    return same_value(toml::parse(std::string_view(stored)),
-                      toml::parse(std::string_view(file_text)));
+    const toml::table was = toml::parse(std::string_view(stored));
+    const toml::table now = toml::parse(std::string_view(file_text));
+    return same_value(was, now) || same_value(was, floats_spelled_before_devices(now));
   } catch (const toml::parse_error&) {
     return false;
   }

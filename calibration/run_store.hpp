@@ -27,7 +27,9 @@ struct ObtainedRun {
 
 // Scenes match when the texts are equal, or when both parse as TOML to equal tables (comments
 // and layout may differ; an integer equals a float of the same value) and the stored text
-// carries no `--set` overrides.
+// carries no `--set` overrides. A run stored before floats took their numbers from a device
+// (e81b06c and older: body keys radius, ..., arm_hinge, mass, cog, inertia and the hinge and PTO
+// points) matches a scene whose float's device has those numbers.
 bool same_scene(const std::string& stored, const std::string& file_text);
 
 // Code versions match when equal, or (same_commit false) when the release parts before the

@@ -9,6 +9,7 @@
 
 #include "calibration/device_file_writer.hpp"
 #include "common/input/parameter_dictionary.hpp"
+#include "sph/scene/float_device.hpp"
 
 namespace wec::calibration {
 
@@ -31,7 +32,8 @@ std::string edited_scene_text(const std::string& scene_file,
   ss << in.rdbuf();
   toml::table root;
   try {
-    root = toml::parse(ss.str(), scene_file);
+    // each float's device file written in: the derived scene, written elsewhere, needs no path
+    root = toml::parse(sph::with_device_files_inline(ss.str(), scene_file), scene_file);
   } catch (const toml::parse_error& e) {
     throw InputError(fmt::format("{}:{}:{}: {}", scene_file, e.source().begin.line,
                                  e.source().begin.column, e.description()));

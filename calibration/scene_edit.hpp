@@ -17,6 +17,9 @@
 
 namespace wec::calibration {
 
+// A float's `device = "FILE"` is written in as FILE's [device] table first
+// (sph::with_device_files_inline), so the derived text needs no path and
+// `bodies.float.device.mass=...` reaches the device's numbers.
 // Throws wec::input::InputError naming the edit when a path does not exist, an element name is
 // unknown, or the value does not parse.
 std::string edited_scene_text(const std::string& scene_file, const std::vector<std::string>& edits);

@@ -305,6 +305,15 @@ bool Section::has(const std::string& key) const {
   return table_->contains(key);
 }
 
+bool Section::has_table(const std::string& key) const {
+  const toml::node* n = table_->get(key);
+  return n && n->is_table();
+}
+
+const std::string& Section::input_name() const {
+  return owner_->name();
+}
+
 std::vector<std::string> Section::keys() const {
   std::vector<std::string> out;
   for (const auto& [k, v] : *table_) out.emplace_back(k.str());

@@ -41,7 +41,10 @@ class Dictionary;
 class Section {
  public:
   bool has(const std::string& key) const;
-  std::vector<std::string> keys() const;  // in file order
+  bool has_table(const std::string& key) const;  // present and a table (not marked used)
+  std::vector<std::string> keys() const;         // in file order
+  // The name of the input this table was read from (Dictionary::name(): the file, for a file).
+  const std::string& input_name() const;
 
   double number(const std::string& key, Range range = {}) const;  // required
   double number(const std::string& key, double fallback, Range range = {}) const;

@@ -12,6 +12,7 @@
 #include "sph/bodies/prescribed_motion.hpp"
 #include "sph/bodies/rigid_body_motion.hpp"
 #include "sph/bodies/slider_motion.hpp"
+#include "sph/scene/float_device.hpp"
 #include "sph/scene/scene_context.hpp"
 #include "sph/waves/piston_wavemaker.hpp"
 
@@ -79,9 +80,16 @@ struct SymmetryCheck {
 };
 
 // optional: prescribed bodies (mass only enters the holding load); a slider needs no inertia.
+// A float's are its device's: mass, CoG and the pitch inertia about the CoG (about every axis).
 MassProperties mass_properties(const Section& body, const SceneContext& ctx, bool optional,
                                bool need_inertia = true) {
   MassProperties m;
+  if (const auto device = device_of(body, ctx.dim)) {
+    m.mass = device->mass;
+    m.cog = device->cog;
+    m.inertia = Eigen::Matrix3d::Identity() * device->inertia_cog;
+    return m;
+  }
   m.mass = optional ? body.number("mass", 0.0, Range::non_negative())
                     : body.number("mass", Range::positive());
   m.cog = optional ? scene_vector(body, "cog", ctx.dim, Eigen::Vector3d::Zero())
@@ -148,7 +156,8 @@ std::shared_ptr<const MotionLaw> motion_law(const Section& s) {
   }
 }
 
-PtoSpec pto_spec(const std::optional<Section>& s, int dim) {
+PtoSpec pto_spec(const std::optional<Section>& s, int dim,
+                 const std::optional<geometry::DeviceGeometry>& device) {
   PtoSpec p;
   if (!s) return p;
   const std::string kind = s->choice("kind", {"linear", "rotary", "none"}, "linear");
@@ -157,8 +166,10 @@ PtoSpec pto_spec(const std::optional<Section>& s, int dim) {
                               : PtoSpec::Kind::None;
   p.damping = s->number("C", 0.0, Range::non_negative());
   if (p.kind == PtoSpec::Kind::Linear) {
-    p.support = scene_vector(*s, "support", dim);
-    p.arm_point = scene_vector(*s, "arm_point", dim);
+    p.support =
+        device_point(*s, "support", dim, device, &geometry::DeviceGeometry::pto_fixed, "pto_fixed");
+    p.arm_point =
+        device_point(*s, "arm_point", dim, device, &geometry::DeviceGeometry::pto_arm, "pto_arm");
   }
   p.stiffness = s->number("stiffness", 0.0, Range::non_negative());
   p.stiffness_angle = s->number("stiffness_angle", 0.0);
@@ -177,6 +188,9 @@ std::unique_ptr<RigidMotion> make(const std::string& motion, const Section& body
                                   const SceneContext& ctx) {
   const int dim = ctx.dim;
   const SymmetryCheck symmetric{ctx.symmetry_y};
+  // a float's hinge, PTO points and CoG are its device's
+  const auto device = device_of(body, dim);
+  const char* cog_key = device ? "device" : "cog";
   if (motion == "prescribed") {
     const Section s = body.section("prescribed");
     PrescribedSpec p;
@@ -190,10 +204,10 @@ std::unique_ptr<RigidMotion> make(const std::string& motion, const Section& body
     } else {
       p.kind = PrescribedSpec::Kind::Rotation;
       p.direction = rotation_axis(s, dim);
-      p.point = scene_vector(s, "point", dim);
+      p.point = device_point(s, "point", dim, device, &geometry::DeviceGeometry::hinge, "hinge");
       symmetric.rotation_axis(s, "axis", p.direction);
     }
-    if (body.has("cog")) symmetric.on_plane(body, "cog", p.mass.cog);
+    if (device || body.has("cog")) symmetric.on_plane(body, cog_key, p.mass.cog);
     p.law = motion_law(s);
     return std::make_unique<PrescribedMotion>(p);
   }
@@ -202,14 +216,14 @@ std::unique_ptr<RigidMotion> make(const std::string& motion, const Section& body
     HingeSpec p;
     p.mass = mass_properties(body, ctx, false);
     p.gravity = gravity_of(ctx);
-    p.point = scene_vector(s, "point", dim);
+    p.point = device_point(s, "point", dim, device, &geometry::DeviceGeometry::hinge, "hinge");
     p.axis = rotation_axis(s, dim);
     p.theta0 = s.number("theta0", 0.0, Range::closed(-M_PI, M_PI));
     p.particle_angle = p.theta0;  // the shape builder generates the particles at theta0
     p.omega0 = s.number("omega0", 0.0);
-    p.pto = pto_spec(body.section_if("pto"), dim);
+    p.pto = pto_spec(body.section_if("pto"), dim, device);
     symmetric.rotation_axis(s, "axis", p.axis);
-    symmetric.on_plane(body, "cog", p.mass.cog);
+    symmetric.on_plane(body, cog_key, p.mass.cog);
     try {
       return std::make_unique<HingeMotion>(p);
     } catch (const MotionError& e) {
@@ -228,7 +242,7 @@ std::unique_ptr<RigidMotion> make(const std::string& motion, const Section& body
       p.direction = Eigen::Vector3d::UnitZ();
     }
     if (s) symmetric.in_plane(*s, "direction", p.direction);
-    symmetric.on_plane(body, "cog", p.mass.cog);
+    symmetric.on_plane(body, cog_key, p.mass.cog);
     return std::make_unique<SliderMotion>(p);
   }
   if (motion == "free") {
@@ -247,7 +261,7 @@ std::unique_ptr<RigidMotion> make(const std::string& motion, const Section& body
       symmetric.in_plane(*s, "velocity0", p.velocity0);
       symmetric.rotation_axis(*s, "omega0", p.omega0);
     }
-    symmetric.on_plane(body, "cog", p.mass.cog);
+    symmetric.on_plane(body, cog_key, p.mass.cog);
     return std::make_unique<FreeMotion>(p);
   }
   return nullptr;

@@ -7,6 +7,7 @@
 
 #include "sph/bodies/motion_builder.hpp"
 #include "sph/geometry/fill.hpp"
+#include "sph/scene/float_device.hpp"
 #include "sph/scene/scene_context.hpp"
 
 namespace wec::sph {
@@ -33,12 +34,13 @@ geometry::WedgeSection wedge_section(const Section& body, int dim) {
 geometry::ShapePtr build_scene_shape(const std::string& shape, const Section& body, int dim) {
   try {
     if (shape == "float") {
-      // the pitching float of wec::geometry::DeviceGeometry: same keys as the [device] table
+      // the pitching float of its device (sph/scene/float_device.hpp), and the arm to its hinge
+      const geometry::DeviceGeometry d = float_device(body, dim);
       geometry::FloatBody f;
-      f.radius = body.number("radius", Range::positive());
-      f.cylinder_height = body.number("cylinder_height", Range::positive());
-      f.sphere_centre = scene_vector(body, "sphere_centre", dim);
-      f.hinge = scene_vector(body, "arm_hinge", dim);
+      f.radius = d.radius;
+      f.cylinder_height = d.cylinder_height;
+      f.sphere_centre = d.sphere_centre;
+      f.hinge = d.hinge;
       f.arm_radius = body.number("arm_radius", 0.0, Range::non_negative());
       return geometry::float_body(f);
     }
@@ -93,7 +95,8 @@ std::optional<BodyParticles> build_shape_particles(const std::string& shape, con
         ctx.dim == 2 ? Eigen::Vector3d(0, -1, 0)
                      : scene_vector(h, "axis", 3, Eigen::Vector3d(0, -1, 0)).normalized();
     if (theta0 != 0.0) {
-      pivot = scene_vector(h, "point", ctx.dim);
+      pivot = device_point(h, "point", ctx.dim, device_of(body, ctx.dim),
+                           &geometry::DeviceGeometry::hinge, "hinge");
       turn = Eigen::AngleAxisd(theta0, axis).toRotationMatrix();
       solid = geometry::rotated_about(solid, pivot, axis, theta0);
     }

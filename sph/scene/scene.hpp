@@ -35,7 +35,8 @@ struct Scene {
 
 // Reads and validates the whole scene; throws input::InputError on any bad input.
 Scene build_scene(input::Dictionary& dictionary);
-// from_file + `--set` overrides + build_scene.
+// from_file, each float's device file written in (with_device_files_inline: Scene::text holds
+// the device's numbers), `--set` overrides, build_scene.
 Scene load_scene(const std::string& file, const std::vector<std::string>& overrides = {});
 // The scene a run was made from, from the text it stored (Scene::text, run.h5 `scene`): the
 // file's text with its `--set` edits applied again (input::Dictionary::from_stored_text);

@@ -12,6 +12,7 @@
 #include "sph/geometry/ghost_node.hpp"
 #include "sph/probes/global_probes.hpp"
 #include "sph/probes/point_probes.hpp"
+#include "sph/scene/float_device.hpp"
 #include "sph/scene/scene.hpp"
 #include "sph/scene/scene_context.hpp"
 
@@ -611,6 +612,11 @@ Scene build_scene(input::Dictionary& dictionary) {
 
 Scene load_scene(const std::string& file, const std::vector<std::string>& overrides) {
   auto dictionary = input::Dictionary::from_file(file);
+  // a float's device file written into the text, so that run.h5 holds the numbers the run used
+  // and `--set bodies.NAME.device.mass=...` reaches them
+  if (std::string text = with_device_files_inline(dictionary->text(), file);
+      text != dictionary->text())
+    dictionary = input::Dictionary::from_string(text, file);
   for (const auto& s : overrides) dictionary->set(s);
   return build_scene(*dictionary);
 }

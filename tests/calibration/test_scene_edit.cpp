@@ -10,6 +10,7 @@
 #include "calibration/run_store.hpp"
 #include "calibration/scene_edit.hpp"
 #include "common/input/parameter_dictionary.hpp"
+#include "sph/scene/float_device.hpp"
 #include "tests/sph/io/temp_dir.hpp"
 
 using namespace wec::calibration;
@@ -205,4 +206,37 @@ TEST(SceneEdit, SameSceneComparesNumbersByValue) {
   EXPECT_FALSE(
       same_scene("[time]\nend = \"24\"\n[[bodies]]\nname = \"float\"\nlower = [1.0, -2]\n", file));
   EXPECT_FALSE(same_scene(file + "# --set time.end=24\n", file));
+}
+
+// Runs made at e81b06c and before spelled the float with body keys (tests/data/scenes_e81b06c/);
+// the shipped scenes now name their device file. A calibration still reuses those runs: the
+// stored scene and the planned one (the same edits, the float's device written in) compare by
+// their values, and a changed number still tells them apart.
+TEST(SceneEdit, RunsStoredBeforeDeviceFloatsAreReused) {
+  const std::string src = WECSPH_SOURCE_DIR;
+  for (const char* scene :
+       {"wavestar_forced_3d.toml", "wavestar_pto_2d.toml", "wavestar_decay_2d.toml"}) {
+    SCOPED_TRACE(scene);
+    const std::string old = src + "/tests/data/scenes_e81b06c/" + scene;
+    const std::string now = src + "/cases/" + scene;
+    const std::vector<std::string> edits{"domain.dp=0.1", "time.end=7.6"};
+    const std::string planned = edited_scene_text(now, edits);
+    EXPECT_NE(planned.find("device = {"), std::string::npos);
+    EXPECT_TRUE(same_scene(edited_scene_text(old, edits), planned));
+    // a run of the file itself (wec run stores the text with the device written in)
+    std::ifstream in(now);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    EXPECT_TRUE(
+        same_scene(edited_scene_text(old, {}), wec::sph::with_device_files_inline(ss.str(), now)));
+    // another number is another scene
+    std::vector<std::string> heavier = edits;
+    heavier.push_back("bodies.float.mass=221");
+    EXPECT_FALSE(same_scene(edited_scene_text(old, heavier), planned));
+    std::vector<std::string> other_hinge = edits;
+    other_hinge.push_back(std::string(scene).find("3d") != std::string::npos
+                              ? "bodies.float.arm_hinge=[3.402, 0.0, 1.7]"
+                              : "bodies.float.arm_hinge=[3.402, 1.7]");
+    EXPECT_FALSE(same_scene(edited_scene_text(old, other_hinge), planned));
+  }
 }

@@ -19,6 +19,7 @@
 #include "sph/io/progress.hpp"
 #include "sph/io/run_writer.hpp"
 #include "sph/io/stop_request.hpp"
+#include "sph/scene/float_device.hpp"
 #include "sph/scene/scene.hpp"
 #include "sph/version.hpp"
 #include "tools/wec/commands.hpp"
@@ -89,7 +90,7 @@ sph::Scene scene_to_resume(const RunOptions& opt) {
   std::ifstream in(opt.scene);
   std::stringstream now;
   now << in.rdbuf();
-  if (!in || now.str() != made.text)
+  if (!in || sph::with_device_files_inline(now.str(), opt.scene) != made.text)
     std::fprintf(stderr,
                  "wec run: note: %s %s; the run continues with the scene it was made from "
                  "(stored in %s/run.h5)\n",

@@ -25,7 +25,7 @@ Scene float_scene(double theta0, const std::string& pto, double end) {
   EXPECT_NE(at, std::string::npos);
   text.replace(at, key.size(), "theta0 = " + std::to_string(theta0));
   text += "\n" + pto;
-  auto d = wec::input::Dictionary::from_string(text, "wavestar_still_2d.toml");
+  auto d = wec::input::Dictionary::from_string(text, st::case_file("wavestar_still_2d.toml"));
   d->set("time.end=" + std::to_string(end));
   return build_scene(*d);
 }
@@ -40,10 +40,9 @@ void expect_healthy(const Simulation& sim) {
 }  // namespace
 
 namespace {
-// The linear PTO table of the 2D float: WECCCOMP x2 cylinder ends (the device file's), damping C.
+// The linear PTO table of the 2D float (its cylinder ends are the device file's), damping C.
 std::string linear_pto(const std::string& C) {
-  return "[bodies.pto]\nkind = \"linear\"\nC = " + C +
-         "\nsupport = [3.402, 2.518]\narm_point = [3.11880307, 1.976488051]\n";
+  return "[bodies.pto]\nkind = \"linear\"\nC = " + C + "\n";
 }
 }  // namespace
 
@@ -89,8 +88,9 @@ TEST(BodyScenes, SurfaceInsetFillsTheHullThatMuchSmallerAndTheFluidMeetsTheHull)
   // (sdf of the scene's shape), and the fluid fills the layer it leaves
   const double dp = 0.05;
   auto build = [&](double inset) {
-    auto d = wec::input::Dictionary::from_string(
-        st::read_text(st::case_file("wavestar_still_2d.toml")), "wavestar_still_2d.toml");
+    auto d =
+        wec::input::Dictionary::from_string(st::read_text(st::case_file("wavestar_still_2d.toml")),
+                                            st::case_file("wavestar_still_2d.toml"));
     d->set("domain.dp=" + std::to_string(dp));
     d->set("bodies.float.surface_inset_dp=" + std::to_string(inset));
     return build_scene(*d);
@@ -127,8 +127,9 @@ TEST(BodyScenes, AHingedBodyIsOneParticleSetWhateverPoseItStartsIn) {
   // theta0 = 0.1 rad: the particles are those of theta0 = 0 turned about the hinge (-y axis),
   // not a lattice filled in the turned pose (which holds a different number of particles)
   auto build = [](double theta0) {
-    auto d = wec::input::Dictionary::from_string(
-        st::read_text(st::case_file("wavestar_still_2d.toml")), "wavestar_still_2d.toml");
+    auto d =
+        wec::input::Dictionary::from_string(st::read_text(st::case_file("wavestar_still_2d.toml")),
+                                            st::case_file("wavestar_still_2d.toml"));
     d->set("domain.dp=0.1");
     d->set("bodies.float.hinge.theta0=" + std::to_string(theta0));
     return build_scene(*d);

@@ -44,7 +44,7 @@ TEST(ForcedOscillation, RadiationMomentHasAStableFirstHarmonic2D) {
     text.replace(at, 11, "[0.0, -1.5]");
   }
   const double period = 1.5, theta_a = 0.05, end = 5.0 * period;
-  auto d = wec::input::Dictionary::from_string(text, "wavestar_forced_2d.toml");
+  auto d = wec::input::Dictionary::from_string(text, st::case_file("wavestar_forced_2d.toml"));
   d->set("domain.dp=0.1");
   d->set("bodies.float.prescribed.period=1.5");
   d->set("bodies.float.prescribed.ramp_time=1.5");

@@ -106,7 +106,8 @@ std::shared_ptr<wec::input::Dictionary> extreme_wave_in_the_ci_tank(const std::s
   replace(text, "upper = [0.0, 0.8]", "upper = [2.5, 0.8]");
   replace(text, "start = 11.0\nend = 16.0", "start = 8.5\nend = 12.0");  // damping zone
   replace(text, "theta0 = 0.0\n", "theta0 = 0.0\n" + extra);
-  auto d = wec::input::Dictionary::from_string(text, "wavestar_free_extreme_2d.toml");
+  auto d =
+      wec::input::Dictionary::from_string(text, st::case_file("wavestar_free_extreme_2d.toml"));
   d->set("domain.dp=0.1");
   d->set("bodies.paddle.prescribed.ramp_periods=1.0");
   d->set(fmt::format("time.end={}", kExtremeWaveEnd));

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "common/input/parameter_dictionary.hpp"
+#include "sph/scene/float_device.hpp"
 #include "tests/sph/scene_run.hpp"
 
 using namespace wec::sph;
@@ -23,8 +24,11 @@ std::string replace_all(std::string text, const std::string& from, const std::st
   return text;
 }
 
+// A scene text named as if in cases/ (a float's device file is found there), its device files
+// written in (as `wec run` does), so that `--set bodies.float.device.KEY=...` reaches them.
 Scene scene_from(const std::string& text, const std::vector<std::string>& sets = {}) {
-  auto d = input::Dictionary::from_string(text, "scene.toml");
+  const std::string name = scenetest::case_file("scene.toml");
+  auto d = input::Dictionary::from_string(with_device_files_inline(text, name), name);
   for (const auto& s : sets) d->set(s);
   return build_scene(*d);
 }
@@ -95,9 +99,7 @@ TEST(SymmetryPlane, HalfFloatDecayFollowsTheWhole) {
   auto with_pto = [](const std::string& file) {
     return replace_all(scenetest::read_text(scenetest::case_file(file)),
                        "[effects.density_diffusion]",
-                       "[bodies.pto]\nkind = \"linear\"\nC = 2.0e4\nsupport = [3.402, 0.0, 2.518]\n"
-                       "arm_point = [3.11880307, 0.0, 1.976488051]\n\n"
-                       "[effects.density_diffusion]");
+                       "[bodies.pto]\nkind = \"linear\"\nC = 2.0e4\n\n[effects.density_diffusion]");
   };
   const std::string whole = with_pto("wavestar_decay_3d.toml");
   const std::string half = with_pto("wavestar_decay_half_3d.toml");
@@ -162,17 +164,18 @@ TEST(SymmetryPlane, RefusesScenesThatAreNotSymmetric) {
   };
   const std::vector<std::string> coarse{"domain.dp=0.2"};
   // the float off the plane: its particles below it are not the mirrors of those above
-  refused(replace_all(half, "sphere_centre = [5.0, 0.0, 0.1]", "sphere_centre = [5.0, 0.1, 0.1]"),
-          coarse, "not symmetric");
+  refused(half, {"domain.dp=0.2", "bodies.float.device.sphere_centre=[5.0, 0.1, 0.1]"},
+          "not symmetric");
   // a hinge axis across the plane, a CoG off it
   refused(half, {"domain.dp=0.2", "bodies.float.hinge.axis=[1.0, 0.0, 0.0]"}, "along y");
-  refused(half, {"domain.dp=0.2", "bodies.float.cog=[4.802, 0.3, 0.394]"}, "symmetry plane");
+  refused(half, {"domain.dp=0.2", "bodies.float.device.cog=[4.802, 0.3, 0.394]"}, "symmetry plane");
   // particles on the plane (a lattice whose points lie on it)
   // (the float moved onto the plane y = 0.1 m, where the dp/2-centred lattice has points)
-  std::string on_plane = half_of(whole, "-2.0", "0.1");
-  for (const char* p : {"[5.0, 0.0, 0.1]", "[3.402, 0.0, 1.694]", "[4.802, 0.0, 0.394]"})
-    on_plane = replace_all(on_plane, p, replace_all(p, " 0.0,", " 0.1,"));
-  refused(on_plane, coarse, "a particle of the body lies on the symmetry plane");
+  refused(half_of(whole, "-2.0", "0.1"),
+          {"domain.dp=0.2", "bodies.float.device.sphere_centre=[5.0, 0.1, 0.1]",
+           "bodies.float.device.hinge=[3.402, 0.1, 1.694]",
+           "bodies.float.device.cog=[4.802, 0.1, 0.394]"},
+          "a particle of the body lies on the symmetry plane");
   // not in 2D, not with mDBC
   const std::string dam2 = scenetest::read_text(scenetest::case_file("dam_break_2d.toml"));
   refused(replace_all(dam2, "[domain]\n", "[domain]\nsymmetry = \"y\"\n"), {}, "dim = 3");

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "common/input/parameter_dictionary.hpp"
+#include "sph/scene/float_device.hpp"
 #include "tests/sph/cases/dam_break_reference.hpp"
 #include "tests/sph/scene_run.hpp"
 
@@ -19,8 +20,11 @@ namespace input = wec::input;
 
 namespace {
 
+// A scene text named as if in cases/ (a float's device file is found there), its device files
+// written in (as `wec run` does), so that `--set bodies.float.device.KEY=...` reaches them.
 Scene scene_from(const std::string& text, const std::vector<std::string>& sets = {}) {
-  auto d = input::Dictionary::from_string(text, "scene.toml");
+  const std::string name = scenetest::case_file("scene.toml");
+  auto d = input::Dictionary::from_string(with_device_files_inline(text, name), name);
   for (const auto& s : sets) d->set(s);
   return build_scene(*d);
 }
