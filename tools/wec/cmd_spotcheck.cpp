@@ -79,15 +79,18 @@ const toml::table* named(const toml::table& root, const std::string& array,
   return nullptr;
 }
 
-// The float's vertical axis: the horizontal coordinates of its sphere centre (x in 2D; x, y in
-// 3D), where a gauge in the empty tank measures the wave the float meets. Empty when the scene
-// does not say.
+// The float's vertical axis: the horizontal coordinates of its device's sphere centre (x in 2D;
+// x, y in 3D), where a gauge in the empty tank measures the wave the float meets. `scene` is a
+// derived scene, the float's device written in (sph::with_device_files_inline: [x, y, z] in 2D
+// too). Empty when the scene does not say.
 std::vector<double> float_axis(const toml::table& scene, const std::string& float_body) {
   const auto* body = named(scene, "bodies", float_body);
-  const auto* centre = body ? (*body)["sphere_centre"].as_array() : nullptr;
+  const auto* centre = body ? (*body)["device"]["sphere_centre"].as_array() : nullptr;
   std::vector<double> axis;
-  if (centre)
-    for (std::size_t i = 0; i + 1 < centre->size(); ++i) axis.push_back((*centre)[i].value_or(0.0));
+  if (centre && centre->size() == 3) {
+    axis.push_back((*centre)[0].value_or(0.0));
+    if (scene["domain"]["dim"].value_or(0) == 3) axis.push_back((*centre)[1].value_or(0.0));
+  }
   return axis;
 }
 
