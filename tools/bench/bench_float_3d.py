@@ -31,17 +31,6 @@ SCENES = {'whole': 'cases/wavestar_decay_3d.toml', 'half': 'cases/wavestar_decay
           'zone': 'cases/wavestar_decay_half_zone_3d.toml'}
 
 
-def zone_scene(dp):
-    """The fine-zone scene with its zone at dp (run_wec then sets the base dp to 2 dp)."""
-    import re
-    import tempfile
-    text = open(os.path.join(ROOT, SCENES['zone'])).read()
-    text, n = re.subn(r'(?m)^(dp\s*=\s*)0\.1\s*$', r'\g<1>%r' % dp, text)
-    if n != 1:
-        raise RuntimeError(SCENES['zone'] + ': no zone "dp = 0.1" line to replace')
-    path = os.path.join(tempfile.mkdtemp(prefix='wec_bench_zone_'), 'zone.toml')
-    open(path, 'w').write(text)
-    return path
 DECAY_SECONDS = 6.0
 
 
@@ -50,6 +39,10 @@ def main():
     ap.add_argument('--wec', default=os.path.join(ROOT, 'build', 'tools', 'wec'))
     ap.add_argument('--old-wec', help='a second build to compare with (whole tank only: an old '
                                       'build may not know the symmetry plane)')
+    ap.add_argument('--old-cases', default=os.path.join(ROOT, 'cases'),
+                    help='the cases folder of the old build\'s commit (e.g. `git archive COMMIT '
+                         'cases | tar -x -C DIR`, then DIR/cases): a build before cc34672 reads '
+                         'the float keys of its own time')
     ap.add_argument('--dp', type=float, default=0.1)
     ap.add_argument('--end', type=float, default=0.04, help='simulated seconds per run')
     ap.add_argument('--threads', default='1,2')
@@ -66,12 +59,14 @@ def main():
             for tank in tanks:
                 if build == 'old' and tank != 'whole':
                     continue
-                scene, dp = SCENES[tank], args.dp
-                if tank == 'zone':
-                    scene, dp = zone_scene(args.dp), 2.0 * args.dp
+                scene, dp, sets = os.path.join(ROOT, SCENES[tank]), args.dp, ()
+                if build == 'old':
+                    scene = os.path.join(args.old_cases, os.path.basename(SCENES[tank]))
+                if tank == 'zone':  # the zone at --dp, the tank around it at 2 --dp
+                    dp, sets = 2.0 * args.dp, ('resolution.zones.0.dp=%r' % args.dp,)
                 for t in threads:
                     ns = argparse.Namespace(wec=exe, wec_evaluations_per_step=2)
-                    r = bench_sph.run_wec(ns, scene, dp, t, args.end)
+                    r = bench_sph.run_wec(ns, scene, dp, t, args.end, sets)
                     runs.setdefault((build, tank, t), []).append(r)
                     print('round %d: %s %s %d thread(s): %.0f particles, %.0f steps, %.2f s, '
                           '%.3g particle-steps/s' % (rep + 1, build, tank, t, r['particles'],

@@ -59,15 +59,6 @@ def run_pysph(args, threads):
     return r
 
 
-def scene_with(scene_path, dp, out_path):
-    """The scene with [domain] dp replaced (text substitution keeps every other key)."""
-    text = open(scene_path).read()
-    new, n = re.subn(r'(?m)^(\s*dp\s*=\s*)[0-9.eE+-]+', r'\g<1>%r' % dp, text, count=1)
-    if n != 1:
-        raise RuntimeError(scene_path + ': no "dp = ..." line to replace')
-    open(out_path, 'w').write(new)
-
-
 def read_attrs(h5_path):
     import h5py
     with h5py.File(h5_path, 'r') as f:
@@ -83,13 +74,16 @@ def first(attrs, names):
     return None
 
 
-def run_wec(args, scene, dp, threads, end_time):
+def run_wec(args, scene, dp, threads, end_time, sets=()):
+    """`wec run` of the scene where it lies (its device file is found relative to it), at dp
+    and with further `--set` edits: wec's own edit engine, not a copy of the text."""
     work = tempfile.mkdtemp(prefix='wec_bench_')
-    scene_path = os.path.join(work, os.path.basename(scene))
-    scene_with(scene if os.path.isabs(scene) else os.path.join(ROOT, scene), dp, scene_path)
+    scene_path = scene if os.path.isabs(scene) else os.path.join(ROOT, scene)
     out_dir = os.path.join(work, 'out')
     cmd = [args.wec, 'run', scene_path, '--out', out_dir, '--threads', str(threads),
-           '--end-time', repr(end_time), '--quiet']
+           '--end-time', repr(end_time), '--quiet', '--set', 'domain.dp=%r' % dp]
+    for edit in sets:
+        cmd += ['--set', edit]
     env = dict(os.environ, OMP_NUM_THREADS=str(threads))
     start = time.perf_counter()
     out = subprocess.run(cmd, env=env, capture_output=True, text=True)
