@@ -8,8 +8,8 @@ viscosity settings, and the natural period and damping ratio fitted to each.
 
 Settings: `alpha0.01` the shipped artificial viscosity (Monaghan, alpha = 0.01), `alpha0.002` a
 fifth of it, `laminar` the laminar viscosity of water (Lo & Shao 2002, nu = 1e-6 m^2/s) with the
-same density diffusion. Runs are `wec run DIR/decay_SETTING.toml --set domain.dp=DP --out
-DIR/dpDP_SETTING --threads 1` (one at a time; an interrupted run is resumed, a finished one
+same density diffusion. Runs are `wec run cases/wavestar_decay_half_3d.toml --set
+effects.viscosity={...} --set domain.dp=DP --out DIR/dpDP_SETTING --threads 1` (one at a time; an interrupted run is resumed, a finished one
 kept). Fit: the damped sinusoid of tools/plot_validation.py over [0, --t1] s (default 3.7 s,
 the first two periods, before the damping zones' imperfect absorption returns), and over the
 whole record for comparison. The damping that does not change with the viscosity setting is
@@ -27,21 +27,13 @@ sys.path.insert(0, HERE)
 import plot_validation  # noqa: E402  (series, damped_fit)
 
 CASE = os.path.join(ROOT, 'cases', 'wavestar_decay_half_3d.toml')
-SHIPPED = 'model = "monaghan1992"\nalpha = 0.01'
+# each setting as a `wec run --set` of the case's [effects.viscosity] table (wec's edit engine:
+# the case runs where it lies, so its float finds its device file)
 SETTINGS = {
-    'alpha0.01': SHIPPED,
-    'alpha0.002': 'model = "monaghan1992"\nalpha = 0.002',
-    'laminar': 'model = "lo_shao2002"\nnu = 1.0e-6',
+    'alpha0.01': 'effects.viscosity={model="monaghan1992", alpha=0.01}',
+    'alpha0.002': 'effects.viscosity={model="monaghan1992", alpha=0.002}',
+    'laminar': 'effects.viscosity={model="lo_shao2002", nu=1.0e-6}',
 }
-
-
-def scene(runs, setting):
-    path = os.path.join(runs, 'decay_%s.toml' % setting)
-    text = open(CASE).read()
-    if SHIPPED not in text:
-        raise RuntimeError(CASE + ': the [effects.viscosity] block is not the shipped one')
-    open(path, 'w').write(text.replace(SHIPPED, SETTINGS[setting]))
-    return path
 
 
 def run(args, dp, setting):
@@ -50,11 +42,12 @@ def run(args, dp, setting):
         return out
     if args.fit_only:
         return out if os.path.exists(os.path.join(out, 'run.h5')) else None
-    cmd = [args.wec, 'run', scene(args.runs, setting), '--threads', '1', '--quiet']
+    cmd = [args.wec, 'run', CASE, '--threads', '1', '--quiet', '--set', SETTINGS[setting],
+           '--set', 'domain.dp=%g' % dp]
     if os.path.exists(os.path.join(out, 'checkpoint.h5')):
-        cmd += ['--resume', out]
+        cmd += ['--resume', out]  # the same --set as the run's own (wec run checks)
     else:
-        cmd += ['--out', out, '--set', 'domain.dp=%g' % dp]
+        cmd += ['--out', out]
     print(' '.join(cmd), flush=True)
     with open(out + '.log', 'a') as log:
         subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, check=True)
