@@ -39,6 +39,7 @@
 #include "rom/optimise.hpp"
 #include "rom/power.hpp"
 #include "rom/pto.hpp"
+#include "sph/scene/float_device.hpp"
 #include "sph/version.hpp"
 #include "sph/waves/piston_wavemaker.hpp"
 #include "sph/waves/relaxation_zone_effect.hpp"
@@ -81,17 +82,24 @@ const toml::table* named(const toml::table& root, const std::string& array,
 
 // The float's vertical axis: the horizontal coordinates of its device's sphere centre (x in 2D;
 // x, y in 3D), where a gauge in the empty tank measures the wave the float meets. `scene` is a
-// derived scene, the float's device written in (sph::with_device_files_inline: [x, y, z] in 2D
-// too). Empty when the scene does not say.
+// derived scene, the float's device written in (sph::with_device_files_inline); the geometry is
+// read by the scene reader's own sph::device_of, so the spot-check and the SPH float are one
+// device. Empty when the scene has no float body of that name.
 std::vector<double> float_axis(const toml::table& scene, const std::string& float_body) {
-  const auto* body = named(scene, "bodies", float_body);
-  const auto* centre = body ? (*body)["device"]["sphere_centre"].as_array() : nullptr;
-  std::vector<double> axis;
-  if (centre && centre->size() == 3) {
-    axis.push_back((*centre)[0].value_or(0.0));
-    if (scene["domain"]["dim"].value_or(0) == 3) axis.push_back((*centre)[1].value_or(0.0));
+  std::ostringstream text;
+  text << toml::toml_formatter(scene);
+  auto dictionary = input::Dictionary::from_string(text.str(), "the spot-check's scene");
+  const input::Section root = dictionary->root();
+  const int dim = static_cast<int>(root.section("domain").integer("dim"));
+  for (const input::Section& body : root.sections("bodies")) {
+    if (body.string("name", "") != float_body) continue;
+    const auto device = sph::device_of(body, dim);
+    if (!device) return {};
+    std::vector<double> axis{device->sphere_centre.x()};
+    if (dim == 3) axis.push_back(device->sphere_centre.y());
+    return axis;
   }
-  return axis;
+  return {};
 }
 
 bool is_gauge(const toml::table& probe) {
