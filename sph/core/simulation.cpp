@@ -74,6 +74,17 @@ Simulation::Simulation(SolverSettings settings, Particles particles, std::vector
   if (!(settings_.h > 0.0) || !(settings_.dp > 0.0) || !(settings_.eos.c0 > 0.0))
     throw std::invalid_argument("Simulation: h, dp and c0 must be positive");
   check_resolution();
+  // ids 0..n-1, each once: the per-id arrays (ghost offsets, body reference positions, a
+  // restore's levels) are indexed by them
+  try {
+    slots_.rebuild(p_.id.data(), p_.size());
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(fmt::format("Simulation: {}", e.what()));
+  }
+  if (slots_.id_bound() != p_.size())
+    throw std::invalid_argument(
+        fmt::format("Simulation: particle ids must be 0 to {} (each once); the largest is {}",
+                    p_.size() - 1, slots_.id_bound() - 1));
   coupling_ = BodyCoupling(std::move(bodies), p_, body_particle_masses(p_), settings_.symmetry_y);
   for (std::size_t i = 0; i < p_.size(); ++i)
     if (p_.is_fluid(i)) ++fluid_count_;
@@ -200,6 +211,7 @@ void Simulation::sort_by_cell(bool with_saved_state) {
   permute(p_.kind, order_, 1, scratch_int_);
   permute(p_.body, order_, 1, scratch_int_);
   permute(p_.id, order_, 1, scratch_int64_);
+  slots_.rebuild(p_.id.data(), p_.size());
   if (variable()) {
     // (uniform: every level 0 and every h the scene's, nothing to reorder)
     permute(p_.level, order_, 1, scratch_int_);
@@ -591,6 +603,11 @@ void Simulation::restore(const SimulationState& s) {
       p_.level[i] = level_by_id_[id[i]];
       p_.smoothing_length[i] = smoothing_by_id_[id[i]];
     }
+  }
+  try {
+    slots_.rebuild(p_.id.data(), n);  // a repeated id is a broken checkpoint
+  } catch (const std::invalid_argument& e) {
+    throw SimulationError(fmt::format("checkpoint: {}", e.what()));
   }
   last_dt_ = reals("last_dt").at(0);
   list_position_.clear();

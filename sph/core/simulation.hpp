@@ -14,6 +14,7 @@
 #include "sph/bodies/body_motion.hpp"
 #include "sph/core/body_coupling.hpp"
 #include "sph/core/cell_list.hpp"
+#include "sph/core/id_slot_map.hpp"
 #include "sph/core/mirror_halo.hpp"
 #include "sph/core/neighbour_list.hpp"
 #include "sph/core/pair_loop.hpp"
@@ -100,6 +101,8 @@ class Simulation {
   const StepTimes& step_times() const { return times_; }
   const SolverSettings& settings() const { return settings_; }
   const Particles& particles() const { return p_; }  // current, cell-sorted order
+  // The slot of each particle id in particles() now (rebuilt with every cell sort).
+  const IdSlotMap& id_slots() const { return slots_; }
   std::size_t fluid_count() const { return fluid_count_; }
   std::vector<double> pressures() const;  // EOS of the current densities
   const std::vector<Body>& bodies() const { return coupling_.bodies(); }
@@ -144,6 +147,7 @@ class Simulation {
 
   SolverSettings settings_;
   Particles p_;
+  IdSlotMap slots_;
   BodyCoupling coupling_;
   std::vector<std::unique_ptr<ParticleEffect>> effects_;
   std::size_t fluid_count_ = 0;

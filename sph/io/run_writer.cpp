@@ -208,7 +208,7 @@ RunWriter RunWriter::resume(const std::string& dir, double checkpoint_time) {
     }
     const std::vector<hsize_t> dims = h5::shape(group, "density", s->h5_path);
     s->snapshots.push_back({"/snapshots/" + name, t, static_cast<std::size_t>(dims.at(0)), s->dim,
-                            h5::exists(group, "spacing")});
+                            h5::exists(group, "spacing"), h5::exists(group, "id")});
     s->next_snapshot = std::max<std::size_t>(s->next_snapshot, std::stoul(name) + 1);
   }
   std::sort(s->snapshots.begin(), s->snapshots.end(),
@@ -251,9 +251,11 @@ void RunWriter::write_snapshot(const SnapshotView& v) {
     h5::write_array(group, "pressure", v.pressure, v.n);
     h5::write_array(group, "kind", v.kind, v.n);
     if (v.spacing) h5::write_array(group, "spacing", v.spacing, v.n);
+    if (v.id) h5::write_array(group, "id", v.id, v.n);
   }
   ++s.next_snapshot;
-  s.snapshots.push_back({"/snapshots/" + name, v.time, v.n, v.dim, v.spacing != nullptr});
+  s.snapshots.push_back(
+      {"/snapshots/" + name, v.time, v.n, v.dim, v.spacing != nullptr, v.id != nullptr});
   flush();
   s.write_xmf();
 }

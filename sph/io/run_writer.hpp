@@ -41,6 +41,7 @@ struct SnapshotView {
   const double* pressure = nullptr;  // n
   const int* kind = nullptr;         // n (0 fluid, 1 boundary, ...)
   const double* spacing = nullptr;   // n, each particle's spacing dp (m); optional
+  const long long* id = nullptr;     // n, each particle's id (Particles::id); optional
 };
 
 // The scene text a run stored (DIR/run.h5 `scene`), read without changing the file; throws

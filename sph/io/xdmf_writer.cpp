@@ -73,6 +73,11 @@ std::string xdmf_text(const std::string& h5_file_name, const std::vector<XdmfSna
           "      <Attribute Name=\"spacing\" AttributeType=\"Scalar\" Center=\"Node\">\n"
           "        {}\n      </Attribute>\n",
           hdf_item(scalar_dims, "Float", 8, ref + "/spacing"));
+    if (s.id)
+      out += fmt::format(
+          "      <Attribute Name=\"id\" AttributeType=\"Scalar\" Center=\"Node\">\n"
+          "        {}\n      </Attribute>\n",
+          hdf_item(scalar_dims, "Int", 8, ref + "/id"));
     out += "    </Grid>\n";
   }
   out += "    </Grid>\n  </Domain>\n</Xdmf>\n";

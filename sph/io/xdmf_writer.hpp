@@ -14,6 +14,7 @@ struct XdmfSnapshot {
   std::size_t n = 0;
   int dim = 2;
   bool spacing = false;  // the snapshot has each particle's spacing (dataset `spacing`)
+  bool id = false;       // and each particle's id (dataset `id`, int64)
 };
 
 std::string xdmf_text(const std::string& h5_file_name, const std::vector<XdmfSnapshot>& snapshots);

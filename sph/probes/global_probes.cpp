@@ -30,9 +30,7 @@ void EnergyProbe::measure(const Simulation& sim, std::vector<double>& values) co
   const auto mass = sim.settings().resolution().masses();
   double kinetic = 0.0, potential = 0.0;
   // sum in id order, so that a re-sort cannot change the last bits
-  std::vector<std::size_t> by_id(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) by_id[p.id[i]] = i;
-  for (std::size_t i : by_id) {
+  for (std::size_t i : sim.id_slots().slots_in_id_order()) {
     if (!p.is_fluid(i)) continue;
     const double m = mass[p.level[i]];
     for (int d = 0; d < dim; ++d) {
@@ -58,8 +56,6 @@ void MassProbe::measure(const Simulation& sim, std::vector<double>& values) cons
   const auto& p = sim.particles();
   const int dim = p.dim;
   const auto mass = sim.settings().resolution().masses();
-  std::vector<std::size_t> by_id(p.size());  // id order: independent of the cell sort
-  for (std::size_t i = 0; i < p.size(); ++i) by_id[p.id[i]] = i;
   // each zone grown by one coarser spacing: the settling of the lattice is not a drift
   std::vector<ResolutionZone> grown = zones_;
   for (auto& z : grown) {
@@ -71,7 +67,7 @@ void MassProbe::measure(const Simulation& sim, std::vector<double>& values) cons
   }
   double total = 0.0;
   std::vector<double> count(levels_, 0.0), outside(levels_, 0.0);
-  for (std::size_t i : by_id) {
+  for (std::size_t i : sim.id_slots().slots_in_id_order()) {  // independent of the cell sort
     if (!p.is_fluid(i)) continue;
     const int l = p.level[i];
     total += mass[l];

@@ -164,8 +164,10 @@ int run_scene(const RunOptions& opt) {
       std::vector<double> spacing(p.size());
       const sph::Resolution res = sim.settings().resolution();
       for (std::size_t i = 0; i < p.size(); ++i) spacing[i] = res.spacing(p.level[i]);
+      const std::vector<long long> id(p.id.begin(), p.id.end());
       writer->write_snapshot({t, p.dim, p.size(), p.position.data(), p.velocity.data(),
-                              p.density.data(), pressure.data(), p.kind.data(), spacing.data()});
+                              p.density.data(), pressure.data(), p.kind.data(), spacing.data(),
+                              id.data()});
       next_snapshot = next_on_grid(t, out.snapshot_interval);
     }
   };

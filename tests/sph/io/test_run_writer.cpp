@@ -156,6 +156,37 @@ TEST(RunWriter, ThreeDimensionalSnapshotsUseXYZ) {
   EXPECT_NE(xmf.find("Dimensions=\"4 3\""), std::string::npos);
 }
 
+TEST(RunWriter, SnapshotsCarryEachParticlesSpacingAndIdWhenGiven) {
+  TempDir dir("spacing_id");
+  const Fields f = fields(3, 3, 2.0);
+  const std::vector<double> spacing{0.1, 0.05, 0.1};
+  const std::vector<long long> id{2, 0, 1};
+  {
+    RunWriter w = RunWriter::create(dir.str(), info(3), {});
+    SnapshotView v = f.view(0.0, 3);
+    w.write_snapshot(v);  // neither
+    v.spacing = spacing.data();
+    v.id = id.data();
+    v.time = 0.5;
+    w.write_snapshot(v);
+  }
+  {
+    H5File h(dir.file("run.h5"));
+    EXPECT_EQ(h.doubles("/snapshots/000001/spacing"), spacing);
+    EXPECT_EQ(h.read<long long>("/snapshots/000001/id", H5T_NATIVE_LLONG), id);
+    EXPECT_EQ(h.dims("/snapshots/000001/id"), (std::vector<hsize_t>{3}));
+  }
+  const std::string xmf = slurp(dir.file("run.xmf"));
+  // only the second snapshot names them, ids as 8-byte integers
+  EXPECT_EQ(count(xmf, "Attribute Name=\"spacing\""), 1u);
+  EXPECT_EQ(count(xmf, "Attribute Name=\"id\""), 1u);
+  EXPECT_NE(xmf.find("NumberType=\"Int\" Precision=\"8\""), std::string::npos) << xmf;
+  EXPECT_NE(xmf.find("run.h5:/snapshots/000001/id"), std::string::npos);
+  // a resumed writer keeps them in run.xmf
+  { RunWriter w = RunWriter::resume(dir.str(), 1.0); }
+  EXPECT_EQ(count(slurp(dir.file("run.xmf")), "Attribute Name=\"id\""), 1u);
+}
+
 // Run as a separate process by the next test (fork alone would share HDF5's open-file table):
 // reads the file named by WECSPH_IO_READ_ME and exits with the number of rows it found.
 TEST(RunWriterReaderProcess, ReadsTheFileNamedInTheEnvironment) {
