@@ -595,8 +595,8 @@ void register_spotcheck_commands(CLI::App& app) {
   c->add_option("--runs", o->runs, "SPH run folders (default OUT/runs); matching runs are reused");
   c->add_option("--threads", o->threads, "threads per SPH run")->capture_default_str();
   c->add_option("--jobs", o->jobs,
-                "SPH runs made side by side, each its own process (3D runs gain only x1.3 "
-                "from a second thread, docs/PERFORMANCE.md: on 2 cores use --jobs 3)")
+                "SPH runs made side by side, each its own process (jobs x threads = the "
+                "cores: 3D runs scale x1.8-1.9 on 2 threads, docs/PERFORMANCE.md)")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
   c->add_flag("--no-run", o->no_run, "use only existing SPH runs; a missing run is an error");
