@@ -2,9 +2,12 @@
 # Builds wecsph with AddressSanitizer + UndefinedBehaviorSanitizer into build-asan/ and runs the
 # quick test suite there (every test executable and every `wec` the tests start is instrumented).
 #
-#   bash tools/run_sanitizers.sh            # the unit-test part: the quick suite without the SPH
-#                                           # runs of a minute or more (the tests with a COST in
-#                                           # tests/long_tests.cmake); CI runs this
+#   bash tools/run_sanitizers.sh            # the unit-test part: the quick-suite tests that take
+#                                           # at most WECSPH_ASAN_MAX_COST seconds (default 5) in
+#                                           # the Release build (its ctest cost file, build/Testing/
+#                                           # Temporary/CTestCostData.txt, or WECSPH_COST_FILE);
+#                                           # without that file, the quick suite less the tests
+#                                           # with a COST in tests/long_tests.cmake
 #   bash tools/run_sanitizers.sh --all      # the whole quick suite (ctest -LE validation)
 #   bash tools/run_sanitizers.sh -R REGEX   # further ctest arguments are passed on
 #
@@ -43,10 +46,21 @@ export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:check_initialization_order=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 exclude=()
 if [ "$all" = 0 ]; then
-  # the names that tests/long_tests.cmake gives a COST: SPH runs of a minute or more in Release
-  long=$(sed -n 's/^set_tests_properties(\([A-Za-z0-9_.]*\) .*COST.*/\1/p;s/^set_tests_properties(\([A-Za-z0-9_.]*\)$/\1/p' \
-    tests/long_tests.cmake | paste -sd '|')
-  exclude=(-E "^($long)\$")
+  # Instrumented at -O1, an SPH scene runs 30-100x slower than in Release: the 2.9 s half-tank dam
+  # break did not end in 10 min beside another job. So the default part is what Release runs in
+  # 5 s or less: 333 of 359 tests, 573 s of wall time here on 2 jobs beside a 2-thread SPH run.
+  cost_file=${WECSPH_COST_FILE:-build/Testing/Temporary/CTestCostData.txt}
+  max_cost=${WECSPH_ASAN_MAX_COST:-5}
+  if [ -f "$cost_file" ]; then
+    long=$(awk -v max="$max_cost" 'NF == 3 && $3 > max { print $1 }' "$cost_file" | paste -sd '|')
+    echo "== without the $(echo "$long" | tr '|' '\n' | grep -c .) tests over ${max_cost} s in $cost_file"
+  else
+    # the names that tests/long_tests.cmake gives a COST: SPH runs of a minute or more in Release
+    long=$(sed -n 's/^set_tests_properties(\([A-Za-z0-9_.]*\) .*COST.*/\1/p;s/^set_tests_properties(\([A-Za-z0-9_.]*\)$/\1/p' \
+      tests/long_tests.cmake | paste -sd '|')
+    echo "== no $cost_file (run the Release suite first): without the long tests of tests/long_tests.cmake"
+  fi
+  [ -n "$long" ] && exclude=(-E "^($long)\$")
 fi
 echo "== running the quick suite under the sanitizers${exclude:+ (without the long SPH runs)}"
 nice -n 15 ctest --test-dir "$dir" -LE validation "${exclude[@]}" --output-on-failure -j "$jobs" "$@"

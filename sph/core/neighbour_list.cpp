@@ -64,7 +64,9 @@ void build_list(std::size_t n, NeighbourList& list, Scan&& scan) {
         count[i + 1] = running;
       }
       const std::size_t mine = running - used_by[t];
-      std::memcpy(list.index.data() + used_by[t], buf.data(), mine * sizeof(std::uint32_t));
+      // (a thread with no pairs may hold empty buffers: memcpy of null pointers is undefined)
+      if (mine > 0)
+        std::memcpy(list.index.data() + used_by[t], buf.data(), mine * sizeof(std::uint32_t));
     }
   }
 }

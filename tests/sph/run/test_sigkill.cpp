@@ -81,6 +81,18 @@ bool wait_for_checkpoint(const fs::path& dir, fs::file_time_type since, pid_t pi
   return false;
 }
 
+// Waits for a checkpoint newer than `since` of at least `min_time` simulated seconds: the
+// checkpoint interval is wall time, so a slow build (the sanitizers') writes its first one after
+// only a few series rows; later ones hold more.
+bool wait_for_checkpoint_past(const fs::path& dir, fs::file_time_type since, pid_t pid,
+                              double min_time) {
+  for (;;) {
+    if (!wait_for_checkpoint(dir, since, pid)) return false;
+    since = fs::last_write_time(dir / "checkpoint.h5");
+    if (wec::sph::io::read_checkpoint(dir.string()).time >= min_time) return true;
+  }
+}
+
 // What h5py reads from run.h5: every channel's length and the time column.
 struct H5pyView {
   int status = -1;
@@ -135,7 +147,9 @@ TEST(CrashSafety, SigkilledRunLeavesAReadableFileAndResumesFromItsLastCheckpoint
         round == 0 ? fs::file_time_type::min() : fs::last_write_time(dir / "checkpoint.h5");
     const pid_t pid = start(run_args(dir, 100.0, round > 0), scratch / "run.log");
     ASSERT_GT(pid, 0);
-    ASSERT_TRUE(wait_for_checkpoint(dir, since, pid)) << when << ": " << slurp(scratch / "run.log");
+    // enough rows before it for expect_contiguous's check below
+    ASSERT_TRUE(wait_for_checkpoint_past(dir, since, pid, 12 * kSeriesInterval))
+        << when << ": " << slurp(scratch / "run.log");
     std::this_thread::sleep_for(std::chrono::milliseconds(delays_ms[round]));
     ASSERT_EQ(::kill(pid, SIGKILL), 0);
     int status = 0;
