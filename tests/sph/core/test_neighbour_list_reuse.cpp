@@ -8,6 +8,7 @@
 #include <random>
 
 #include "sph/core/simulation.hpp"
+#include "tests/sph/core/random_block.hpp"
 
 using namespace wec::sph;
 
@@ -15,29 +16,7 @@ namespace {
 
 // A 2D block of fluid on a wall row, with small random velocities (so particles move apart).
 Simulation sloshing_block() {
-  SolverSettings s;
-  s.dim = 2;
-  s.dp = 0.02;
-  s.h = 1.2 * std::sqrt(2.0) * s.dp;
-  s.eos = TaitEos{1000.0, 20.0, 7.0};
-  s.gravity = {0.0, -9.81, 0.0};
-  s.grid_lower = {-0.1, -0.1, 0.0};
-  s.grid_upper = {0.6, 0.6, 0.0};
-  Particles p;
-  p.dim = 2;
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> u(-0.3, 0.3);
-  for (int i = -3; i < 28; ++i)
-    for (int j = -3; j < 0; ++j) {
-      const double x[2] = {i * s.dp, j * s.dp}, v[2] = {0.0, 0.0};
-      p.add(x, v, 1000.0, ParticleKind::wall, -1);
-    }
-  for (int i = 0; i < 25; ++i)
-    for (int j = 0; j < 15; ++j) {
-      const double x[2] = {i * s.dp, j * s.dp}, v[2] = {u(rng), u(rng)};
-      p.add(x, v, 1000.0, ParticleKind::fluid, -1);
-    }
-  return Simulation(s, p, {}, {});
+  return coretest::random_fluid_block(3, 0.3);
 }
 
 std::map<std::int64_t, std::pair<double, double>> positions_by_id(const Simulation& sim) {
