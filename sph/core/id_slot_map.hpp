@@ -1,9 +1,10 @@
 #pragma once
 // Where each particle is now. A particle's id is its identity (creation order, Particles::id);
-// its slot is its index in the field arrays, which every cell sort changes. Everything that
-// follows a particle across sorts (a restore's per-id level and h, the mDBC ghost offsets, a
-// body's reference positions, sums that must not depend on the sort's order) goes through this
-// map, rebuilt after each sort, instead of its own inverse permutation.
+// its slot is its index in the field arrays, which every cell sort changes. Data kept per id (a
+// restore's levels and h, the mDBC ghost offsets, a body's reference positions) is read at
+// p.id[slot]; this map goes the other way, from an id to the slot it is in now, rebuilt with
+// each sort: for sums that must not depend on the sort's order (the probes loop over the slots
+// in id order) and for whatever must find a given particle (a decomposition's send lists).
 //
 // The particles a simulation owns are its local range, slots [0, local_size()); the mirror
 // images of a symmetry plane (sph/core/mirror_halo.hpp) are its halo, held apart with the slot
