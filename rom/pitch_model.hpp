@@ -1,5 +1,5 @@
 #pragma once
-// The pitch equation of the float about its hinge (DESIGN.md, ROM):
+// The pitch equation of the float about its hinge (docs/DESIGN.md, ROM):
 // (I_axis + I_added) θ'' = M_hs − ΔK (θ−θ_eq) + M_exc [+ M_fk] − M_rad − B_q θ'|θ'|
 //                          − C r² θ' − K_pto (θ−θ_eq) [+ M_end-stop]
 // Only the terms the fidelity level asks for are evaluated. The state is

@@ -66,7 +66,7 @@ struct DeviceGeometry {
   // Throws GeometryError when the numbers make no sense (one line naming what failed).
   void validate() const;
 
-  // The 1:10 Wavestar-like float of the seed paper (DESIGN.md "The device") with the PTO points
+  // The 1:10 Wavestar-like float of the seed paper (docs/DESIGN.md "The device") with the PTO points
   // documented in device_geometry.cpp.
   static DeviceGeometry wavestar_1to10();
   // Reads the [device] table: shape = "hemisphere-cylinder" | "cylinder-section-2d", radius,
