@@ -66,8 +66,8 @@ struct DeviceGeometry {
   // Throws GeometryError when the numbers make no sense (one line naming what failed).
   void validate() const;
 
-  // The 1:10 Wavestar-like float of the seed paper (docs/DESIGN.md "The device") with the PTO points
-  // documented in device_geometry.cpp.
+  // The 1:10 Wavestar-like float of the seed paper (docs/DESIGN.md "The device") with the PTO
+  // points documented in device_geometry.cpp.
   static DeviceGeometry wavestar_1to10();
   // Reads the [device] table: shape = "hemisphere-cylinder" | "cylinder-section-2d", radius,
   // cylinder_height, sphere_centre, hinge, mass, cog, inertia_cog, pto_fixed, pto_arm
