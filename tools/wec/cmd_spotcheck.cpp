@@ -81,14 +81,12 @@ const toml::table* named(const toml::table& root, const std::string& array,
 }
 
 // The float's vertical axis: the horizontal coordinates of its device's sphere centre (x in 2D;
-// x, y in 3D), where a gauge in the empty tank measures the wave the float meets. `scene` is a
-// derived scene, the float's device written in (sph::with_device_files_inline); the geometry is
-// read by the scene reader's own sph::device_of, so the spot-check and the SPH float are one
+// x, y in 3D), where a gauge in the empty tank measures the wave the float meets. `text` is a
+// derived scene's (calibration::edited_scene_text: the float's device written in); the geometry
+// is read by the scene reader's own sph::device_of, so the spot-check and the SPH float are one
 // device. Empty when the scene has no float body of that name.
-std::vector<double> float_axis(const toml::table& scene, const std::string& float_body) {
-  std::ostringstream text;
-  text << toml::toml_formatter(scene);
-  auto dictionary = input::Dictionary::from_string(text.str(), "the spot-check's scene");
+std::vector<double> float_axis(const std::string& text, const std::string& float_body) {
+  auto dictionary = input::Dictionary::from_string(text, "the spot-check's scene");
   const input::Section root = dictionary->root();
   const int dim = static_cast<int>(root.section("domain").integer("dim"));
   for (const input::Section& body : root.sections("bodies")) {
@@ -106,10 +104,9 @@ bool is_gauge(const toml::table& probe) {
   return probe["kind"].value_or(std::string()) == "surface_elevation";
 }
 
-// The scene's wave gauge at the float: the surface-elevation probe nearest the float's axis,
-// within half a particle spacing of it; empty when there is none.
-std::string float_gauge(const toml::table& scene, const std::string& float_body, double dp) {
-  const std::vector<double> axis = float_axis(scene, float_body);
+// The scene's wave gauge at the float: the surface-elevation probe nearest the float's axis
+// (float_axis), within half a particle spacing of it; empty when there is none.
+std::string float_gauge(const toml::table& scene, const std::vector<double>& axis, double dp) {
   std::string best;
   double best_distance = 0.5 * dp;
   if (const auto* probes = scene["probes"].as_array(); probes && !axis.empty())
@@ -162,14 +159,14 @@ std::string empty_tank_text(const std::string& scene_file, const std::vector<std
 
 // When the incident wave has reached the float: wave-maker ramp + travel at the group velocity
 // (the float's start-up transient then needs about 2 T more). 0 when the scene does not say
-// where the wave maker and the float are.
-double wave_arrival(const toml::table& scene, const SpotcheckOptions& o, double depth, double g) {
+// where the wave maker and the float are (`axis`: float_axis).
+double wave_arrival(const toml::table& scene, const std::vector<double>& axis,
+                    const SpotcheckOptions& o, double depth, double g) {
   const auto* body = named(scene, "bodies", o.float_body);
   const auto* zone = relaxation_zone(scene);
   const auto* paddle = named(scene, "bodies", o.paddle);
   if (!body || (!zone && !paddle)) return 0.0;
   const double x_maker = zone ? (*zone)["end"].value_or(0.0) : (*paddle)["upper"][0].value_or(0.0);
-  const std::vector<double> axis = float_axis(scene, o.float_body);
   const double x_float = axis.empty() ? x_maker : axis[0];
   // the same defaults as the scene reader's
   const double ramp =
@@ -308,7 +305,8 @@ int spotcheck(const SpotcheckOptions& o) {
   // the edits of every run (the empty tank's too): the wave and the end time
   std::vector<std::string> tank_edits = wave_maker_edits(source_scene, o.paddle, o.H, o.T);
   if (o.end_time > 0) tank_edits.push_back(fmt::format("time.end={:g}", o.end_time));
-  toml::table scene;  // the float runs' scene but for the PTO damping
+  toml::table scene;         // the float runs' scene but for the PTO damping
+  std::vector<double> axis;  // of the float, the same in every run
   // the scenes first (a scene error stops the command before any SPH), then the runs
   for (double f : o.factors) {
     const double C = opt.C_opt * f;
@@ -331,7 +329,8 @@ int spotcheck(const SpotcheckOptions& o) {
           "would model different PTOs (give the device file the same [pto] end_stops, "
           "end_stop_stiffness and end_stop_damping, e.g. with --device-set)",
           o.scene, o.float_body, o.device_file));
-    arrival = wave_arrival(scene, o, device.water.depth, device.water.gravity);
+    if (points.empty()) axis = float_axis(text, o.float_body);
+    arrival = wave_arrival(scene, axis, o, device.water.depth, device.water.gravity);
     steady = arrival > 0 ? arrival + 2 * o.T : 0.0;
     dp = scene["domain"]["dp"].value_or(0.0);
     const double P = problem.power(C);
@@ -349,7 +348,7 @@ int spotcheck(const SpotcheckOptions& o) {
     incident = incident_run(o, dp);
   } else if (!o.no_incident) {
     if (gauge.empty()) {
-      gauge = float_gauge(scene, o.float_body, dp);
+      gauge = float_gauge(scene, axis, dp);
     } else if (const auto* probe = named(scene, "probes", gauge); !probe || !is_gauge(*probe)) {
       throw input::InputError(fmt::format(
           "--gauge {}: {} has no surface_elevation probe of that name (the empty tank's gauge "
