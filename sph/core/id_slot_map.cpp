@@ -7,6 +7,7 @@
 namespace wec::sph {
 
 void IdSlotMap::rebuild(const std::int64_t* id, std::size_t n) {
+  local_size_ = 0;
   std::int64_t largest = -1;
   for (std::size_t i = 0; i < n; ++i) {
     if (id[i] < 0)
@@ -22,7 +23,9 @@ void IdSlotMap::rebuild(const std::int64_t* id, std::size_t n) {
                                   std::to_string(s) + " and " + std::to_string(i));
     s = i;
   }
+  local_size_ = n;
   in_id_order_.clear();
+  if (n == slot_.size()) return;  // dense: slot_ is already the slots in id order
   in_id_order_.reserve(n);
   for (std::size_t s : slot_)
     if (s != npos) in_id_order_.push_back(s);

@@ -23,7 +23,7 @@ class IdSlotMap {
   // From the ids in slot order; throws std::invalid_argument for a negative or repeated id.
   void rebuild(const std::int64_t* id, std::size_t n);
 
-  std::size_t local_size() const { return in_id_order_.size(); }
+  std::size_t local_size() const { return local_size_; }
   std::size_t id_bound() const { return slot_.size(); }  // one more than the largest id
   bool contains(std::int64_t id) const {
     return id >= 0 && static_cast<std::size_t>(id) < slot_.size() &&
@@ -35,11 +35,15 @@ class IdSlotMap {
   }
   // The local slots in increasing id: a loop over them visits the particles in the same order
   // whatever the sort did (sums that must not change in their last bits with the sort).
-  const std::vector<std::size_t>& slots_in_id_order() const { return in_id_order_; }
+  // (With every id 0..n-1 held, the usual case, that is the by-id table itself.)
+  const std::vector<std::size_t>& slots_in_id_order() const {
+    return local_size_ == slot_.size() ? slot_ : in_id_order_;
+  }
 
  private:
   std::vector<std::size_t> slot_;         // by id, npos for an id not held here
-  std::vector<std::size_t> in_id_order_;  // the local slots, ordered by their ids
+  std::size_t local_size_ = 0;            // the slots mapped
+  std::vector<std::size_t> in_id_order_;  // a subset's local slots by id (empty when dense)
 };
 
 }  // namespace wec::sph
