@@ -48,7 +48,7 @@ exclude=()
 if [ "$all" = 0 ]; then
   # Instrumented at -O1, an SPH scene runs 30-100x slower than in Release: the 2.9 s half-tank dam
   # break did not end in 10 min beside another job. So the default part is what Release runs in
-  # 5 s or less: 333 of 359 tests, 573 s of wall time here on 2 jobs beside a 2-thread SPH run.
+  # 5 s or less: 340 of 365 tests at 2404318, 571 s of wall on 2 jobs beside a 2-thread SPH run.
   cost_file=${WECSPH_COST_FILE:-build/Testing/Temporary/CTestCostData.txt}
   max_cost=${WECSPH_ASAN_MAX_COST:-5}
   if [ -f "$cost_file" ]; then
