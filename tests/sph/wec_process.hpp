@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace wec::sph::scenetest {
 
@@ -36,6 +37,24 @@ inline ProcessResult run_wec(const std::string& args, const std::filesystem::pat
   r.out = slurp(out);
   r.err = slurp(err);
   return r;
+}
+
+// Starts `args` (args[0] the executable's path) as a child process, its stdout and stderr to
+// `log`; returns its pid at once (waitpid it).
+inline pid_t start_process(const std::vector<std::string>& args, const std::string& log) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::vector<char*> argv;
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    if (std::FILE* out = std::fopen(log.c_str(), "w")) {
+      ::dup2(::fileno(out), 1);
+      ::dup2(::fileno(out), 2);
+    }
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  return pid;
 }
 
 inline std::filesystem::path scratch_dir(const std::string& name) {

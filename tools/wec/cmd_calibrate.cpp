@@ -17,6 +17,7 @@
 #include "common/input/parameter_dictionary.hpp"
 #include "rom/device_file.hpp"
 #include "sph/version.hpp"
+#include "tools/wec/child_stop.hpp"
 #include "tools/wec/commands.hpp"
 #include "tools/wec/executor.hpp"
 
@@ -114,6 +115,9 @@ void register_calibration_commands(CLI::App& app) {
       rc = calibrate(*opts);
     } catch (const calibration::RunsQueued& e) {
       std::cout << "wec calibrate: " << e.what() << "\n";
+    } catch (const RunsStopped& e) {  // the runs checkpointed; exit as `wec run` does
+      std::cerr << "wec calibrate: " << e.what() << "\n";
+      throw CLI::RuntimeError(128 + e.signal);
     } catch (const input::InputError& e) {
       std::cerr << e.what() << "\n";
       throw CLI::RuntimeError(2);

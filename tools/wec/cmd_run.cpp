@@ -100,6 +100,8 @@ sph::Scene scene_to_resume(const RunOptions& opt) {
 }
 
 int run_scene(const RunOptions& opt) {
+  // from the start, so a stop while a large scene is built still ends the run cleanly
+  io::install_stop_handlers();
   // ---- validate everything before any work ----
   sph::Scene scene;
   try {
@@ -120,6 +122,12 @@ int run_scene(const RunOptions& opt) {
   const auto& settings = sim.settings();
   const auto probe_channels = scene.probes.channels();
   const auto& out = scene.output;
+
+  if (io::stop_requested()) {  // before anything is written: the folder stays as it was
+    std::printf("Stopped by signal %d before the run began; nothing was written\n",
+                io::stop_signal());
+    return 128 + io::stop_signal();
+  }
 
   // ---- output: a new run, or the continuation of one ----
   double next_series = 0.0, next_snapshot = 0.0;
@@ -209,7 +217,6 @@ int run_scene(const RunOptions& opt) {
   if (opt.resume.empty()) record();
 
   // ---- the run ----
-  io::install_stop_handlers();
   io::ProgressReporter progress(end_time, opt.quiet);
   wall0 = std::chrono::steady_clock::now();
   auto last_checkpoint = wall0;

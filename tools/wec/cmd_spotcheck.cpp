@@ -43,6 +43,7 @@
 #include "sph/version.hpp"
 #include "sph/waves/piston_wavemaker.hpp"
 #include "sph/waves/relaxation_zone_effect.hpp"
+#include "tools/wec/child_stop.hpp"
 #include "tools/wec/commands.hpp"
 #include "tools/wec/executor.hpp"
 #include "tools/wec/json.hpp"
@@ -607,6 +608,9 @@ void register_spotcheck_commands(CLI::App& app) {
       spotcheck(*o);
     } catch (const calibration::RunsQueued& e) {
       std::cout << "wec spotcheck: " << e.what() << "\n";
+    } catch (const RunsStopped& e) {  // the runs checkpointed; exit as `wec run` does
+      std::cerr << "wec spotcheck: " << e.what() << "\n";
+      throw CLI::RuntimeError(128 + e.signal);
     } catch (const input::InputError& e) {
       std::cerr << "wec spotcheck: " << e.what() << "\n";
       throw CLI::RuntimeError(2);

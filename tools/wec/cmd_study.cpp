@@ -52,6 +52,7 @@
 #include "rom/optimise.hpp"
 #include "rom/power.hpp"
 #include "sph/version.hpp"
+#include "tools/wec/child_stop.hpp"
 #include "tools/wec/commands.hpp"
 #include "tools/wec/executor.hpp"
 #include "tools/wec/list_option.hpp"
@@ -761,6 +762,9 @@ void register_study_commands(CLI::App& app) {
       study_accuracy(*o);
     } catch (const calibration::RunsQueued& e) {
       std::cout << "wec study accuracy: " << e.what() << "\n";
+    } catch (const RunsStopped& e) {  // the runs checkpointed; exit as `wec run` does
+      std::cerr << "wec study accuracy: " << e.what() << "\n";
+      throw CLI::RuntimeError(128 + e.signal);
     } catch (const input::InputError& e) {
       std::cerr << "wec study accuracy: " << e.what() << "\n";
       throw CLI::RuntimeError(2);

@@ -4,7 +4,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <csignal>
+#include <thread>
 
 namespace wec::sph::io {
 namespace {
@@ -34,15 +36,29 @@ TEST(StopRequest, SigtermAndSigintSetTheFlag) {
   }
 }
 
-TEST(StopRequest, ASecondSignalStopsAtOnce) {
+TEST(StopRequest, ASecondSignalAfterASecondStopsAtOnce) {
   const int status = in_child([] {
     install_stop_handlers();
     ::raise(SIGINT);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1100));
     ::raise(SIGINT);
     return 0;  // not reached
   });
   ASSERT_TRUE(WIFSIGNALED(status));
   EXPECT_EQ(WTERMSIG(status), SIGINT);
+}
+
+// Ctrl-C reaches a `wec run` both from the terminal and from the `wec calibrate` that started it:
+// the two copies are one request, and the run still stops cleanly.
+TEST(StopRequest, TheSameSignalTwiceAtOnceIsOneRequest) {
+  const int status = in_child([] {
+    install_stop_handlers();
+    ::raise(SIGTERM);
+    ::raise(SIGTERM);
+    return stop_signal() == SIGTERM ? 0 : 1;
+  });
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
 }
 
 }  // namespace

@@ -51,20 +51,7 @@ std::vector<std::string> run_args(const fs::path& dir, double end_time, bool res
 }
 
 pid_t start(const std::vector<std::string>& args, const fs::path& log) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    std::vector<char*> argv;
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    std::FILE* out = std::fopen(log.c_str(), "w");
-    if (out) {
-      ::dup2(::fileno(out), 1);
-      ::dup2(::fileno(out), 2);
-    }
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
-  return pid;
+  return start_process(args, log.string());
 }
 
 // Waits until checkpoint.h5 is newer than `since` (a checkpoint after the run started).
