@@ -37,7 +37,11 @@ Extrapolation richardson(double h1, double h2, double h3, double f1, double f2, 
 
 Extrapolation limit_of(double h1, double h2, double h3, double f1, double f2, double f3) {
   Extrapolation e = richardson(h1, h2, h3, f1, f2, f3);
-  if (e.valid()) return e;
+  if (e.valid() && e.order >= kMinExtrapolationOrder * (1 - 1e-9)) return e;  // 1e-9: round-off
+  if (std::isfinite(e.order)) {  // monotone, but too slowly to extrapolate from
+    e.value = e.uncertainty = std::nan("");
+    return e;
+  }
   const auto [lo, hi] = std::minmax({f1, f2, f3});
   e.order = std::nan("");
   e.value = 0.5 * (lo + hi);

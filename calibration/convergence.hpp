@@ -18,9 +18,18 @@ struct Extrapolation {
 };
 Extrapolation richardson(double h1, double h2, double h3, double f1, double f2, double f3);
 
+// The lowest observed order from which limit_of extrapolates. Below it the three solutions
+// converge monotonically but are not yet in the asymptotic range (the differences shrink too
+// slowly), and the Richardson step overshoots: laminar forced damping at dp 0.2 / 0.17 / 0.14 m
+// falls 3616 / 3017 / 2373 N·m·s/rad, order 0.59, "limit" −2928 (docs/ACCURACY_3D_LAMINAR.md).
+// The SPH interpolation is first order at least, so an order under 1 is not the method's.
+constexpr double kMinExtrapolationOrder = 1.0;
+
 // The limit h -> 0 the finest three support: the Richardson limit where they converge
-// monotonically; else (oscillatory or flat convergence) the middle of their range with half the
-// range as its band and no order (NaN), the bound Celik et al. give for oscillatory convergence.
+// monotonically at an observed order of at least kMinExtrapolationOrder; for oscillatory or flat
+// convergence the middle of their range with half the range as its band and no order (NaN), the
+// bound Celik et al. give for oscillatory convergence; none (NaN value, `order` the observed
+// one) where they converge monotonically at a lower order.
 Extrapolation limit_of(double h1, double h2, double h3, double f1, double f2, double f3);
 
 }  // namespace wec::calibration

@@ -55,3 +55,19 @@ TEST(Richardson, OscillatingSolutionsBoundTheLimitByTheirRange) {
   auto f = [](double h) { return 2.0 + h * h; };
   EXPECT_NEAR(limit_of(0.05, 0.1, 0.2, f(0.05), f(0.1), f(0.2)).value, 2.0, 1e-9);
 }
+
+TEST(Richardson, TooSlowAConvergenceGivesNoLimit) {
+  using wec::calibration::limit_of;
+  // the laminar forced damping at dp 0.14, 0.17, 0.2 m: monotone, observed order 0.59, and a
+  // Richardson step that overshoots to a negative damping
+  const auto e = limit_of(0.14, 0.17, 0.2, 2373.0, 3017.0, 3616.0);
+  EXPECT_FALSE(e.valid());
+  EXPECT_NEAR(e.order, 0.59, 0.01);
+  EXPECT_LT(wec::calibration::richardson(0.14, 0.17, 0.2, 2373.0, 3017.0, 3616.0).value, 0.0);
+  // an exact first-order law is still extrapolated
+  auto f = [](double h) { return 3.0 + 2.0 * h; };
+  const auto first = limit_of(0.05, 0.1, 0.2, f(0.05), f(0.1), f(0.2));
+  ASSERT_TRUE(first.valid());
+  EXPECT_NEAR(first.order, 1.0, 1e-9);
+  EXPECT_NEAR(first.value, 3.0, 1e-9);
+}

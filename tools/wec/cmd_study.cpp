@@ -500,7 +500,20 @@ int study_accuracy(const StudyOptions& o) {
                            l.rate, l.residual);
       }
       if (!ext.valid()) {
-        md << "\nObserved order of convergence (finest three): none (no limit)\n\n";
+        if (std::isfinite(ext.order)) {
+          const auto naive =
+              calibration::richardson(ls[n - 1].dp, ls[n - 2].dp, ls[n - 3].dp, ls[n - 1].value,
+                                      ls[n - 2].value, ls[n - 3].value);
+          md << fmt::format(
+              "\nObserved order of convergence (finest three): {:.2f}, below {:g}: they converge "
+              "monotonically but not yet in their asymptotic range, so no limit dp → 0 is "
+              "extrapolated (Richardson at this order would give {:.4g} {}). The finest run is "
+              "the best estimate here; it moved {:+.1f}% from the one before it.\n\n",
+              ext.order, calibration::kMinExtrapolationOrder, naive.value, unit,
+              100 * (ls[n - 1].value - ls[n - 2].value) / ls[n - 2].value);
+        } else {
+          md << "\nObserved order of convergence (finest three): none (no limit)\n\n";
+        }
         return;
       }
       if (std::isfinite(ext.order))
