@@ -49,4 +49,18 @@ Extrapolation limit_of(double h1, double h2, double h3, double f1, double f2, do
   return e;
 }
 
+double spacing_for_tolerance(double h1, double f1, const Extrapolation& e, double tol) {
+  const double err = std::abs(f1 - e.value), allowed = tol * std::abs(e.value);
+  if (!e.valid() || !(e.order > 0) || !(err > allowed)) return std::nan("");
+  return h1 * std::pow(allowed / err, 1.0 / e.order);
+}
+
+CostScaling cost_at_spacing(double h1, double c1, double h2, double c2, double h) {
+  CostScaling s{std::nan(""), std::nan("")};
+  if (!(c1 > c2) || !(c2 > 0) || !(h2 > h1) || !(h1 > 0) || !(h > 0)) return s;
+  s.exponent = std::log(c1 / c2) / std::log(h2 / h1);
+  s.value = c1 * std::pow(h1 / h, s.exponent);
+  return s;
+}
+
 }  // namespace wec::calibration

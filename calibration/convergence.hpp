@@ -32,4 +32,17 @@ constexpr double kMinExtrapolationOrder = 1.0;
 // one) where they converge monotonically at a lower order.
 Extrapolation limit_of(double h1, double h2, double h3, double f1, double f2, double f3);
 
+// Where the finest run (f1 at h1) is not within `tol` of a Richardson limit e: the spacing at
+// which the error law of the observed order, |f − f0| = |f1 − f0| (h / h1)^order, reaches
+// tol |f0|. NaN without an observed order or with f1 already within it.
+double spacing_for_tolerance(double h1, double f1, const Extrapolation& e, double tol);
+
+// The cost of a run at spacing h from two runs' costs (c1 at h1 < h2's c2), scaled as they
+// scale: c1 (h1 / h)^exponent, exponent = ln(c1 / c2) / ln(h2 / h1) (3D SPH: 4 ideally, particles
+// times steps). NaN members where the costs are unknown or do not grow as h falls.
+struct CostScaling {
+  double value = 0.0, exponent = 0.0;
+};
+CostScaling cost_at_spacing(double h1, double c1, double h2, double c2, double h);
+
 }  // namespace wec::calibration

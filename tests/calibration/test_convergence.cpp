@@ -71,3 +71,23 @@ TEST(Richardson, TooSlowAConvergenceGivesNoLimit) {
   EXPECT_NEAR(first.order, 1.0, 1e-9);
   EXPECT_NEAR(first.value, 3.0, 1e-9);
 }
+
+// The 3D forced C_opt of docs/ACCURACY_3D.md: 55 783 / 49 415 / 45 476 N·s/m at dp 0.2 / 0.14 /
+// 0.1 m, 0.195 / 0.656 / 2.26 CPU hours; the finest is 21% from the limit, so 10% needs a finer dp.
+TEST(Richardson, TheSpacingAndCostOfAToleranceFollowTheObservedLaws) {
+  using namespace wec::calibration;
+  const auto e = limit_of(0.1, 0.14, 0.2, 45476.0, 49415.0, 55783.0);
+  ASSERT_TRUE(e.valid());
+  const double h = spacing_for_tolerance(0.1, 45476.0, e, 0.10);
+  ASSERT_TRUE(std::isfinite(h));
+  // at h the error law gives exactly 10% of the limit
+  EXPECT_NEAR(std::abs(45476.0 - e.value) * std::pow(h / 0.1, e.order), 0.10 * e.value, 1e-6);
+  EXPECT_LT(h, 0.1);
+  // a tolerance the finest run already meets needs no finer run
+  EXPECT_TRUE(std::isnan(spacing_for_tolerance(0.1, 45476.0, e, 0.5)));
+  // an exact power law of cost is followed: c = 2.26 (0.1 / h)^3.67
+  const auto c = cost_at_spacing(0.1, 2.26, 0.14, 2.26 * std::pow(0.1 / 0.14, 3.67), 0.05);
+  EXPECT_NEAR(c.exponent, 3.67, 1e-9);
+  EXPECT_NEAR(c.value, 2.26 * std::pow(2.0, 3.67), 1e-9);
+  EXPECT_TRUE(std::isnan(cost_at_spacing(0.1, 0.5, 0.14, 1.0, 0.05).value));  // cost fell
+}

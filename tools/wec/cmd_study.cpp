@@ -538,10 +538,25 @@ int study_accuracy(const StudyOptions& o) {
         const auto hit = std::find_if(ls.begin(), ls.end(), [&](const Level& l) {
           return std::abs(l.value - ext.value) <= tol * std::abs(ext.value);
         });
-        md << (hit == ls.end()
-                   ? fmt::format(" Within {:g}% of the limit: no run here.", 100 * tol)
-                   : fmt::format(" Within {:g}% of the limit: dp {:g} m, {} CPU hours.", 100 * tol,
-                                 hit->dp, fmt_or_dash(hit->cpu_hours, "{:.2g}")));
+        if (hit != ls.end()) {
+          md << fmt::format(" Within {:g}% of the limit: dp {:g} m, {} CPU hours.", 100 * tol,
+                            hit->dp, fmt_or_dash(hit->cpu_hours, "{:.2g}"));
+          continue;
+        }
+        md << fmt::format(" Within {:g}% of the limit: no run here", 100 * tol);
+        const double dp_needed =
+            calibration::spacing_for_tolerance(ls[n - 1].dp, ls[n - 1].value, ext, tol);
+        if (std::isfinite(dp_needed)) {
+          const auto cost = calibration::cost_at_spacing(
+              ls[n - 1].dp, ls[n - 1].cpu_hours, ls[n - 2].dp, ls[n - 2].cpu_hours, dp_needed);
+          md << fmt::format("; at the observed order, dp ≈ {:.2g} m{}", dp_needed,
+                            std::isfinite(cost.value)
+                                ? fmt::format(", about {:.2g} CPU hours per run (the finest two "
+                                              "runs' cost grows as dp^−{:.2g})",
+                                              cost.value, cost.exponent)
+                                : "");
+        }
+        md << ".";
       }
       md << "\n\n";
     };
