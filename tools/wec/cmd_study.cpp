@@ -534,6 +534,7 @@ int study_accuracy(const StudyOptions& o) {
         md << fmt::format("; {} {:.4g} {}: {:+.1f}%", reference_name, reference, unit,
                           100 * (ext.value - reference) / reference);
       md << ".";
+      bool cost_law_said = false;
       for (double tol : {0.10, 0.05, 0.02}) {
         const auto hit = std::find_if(ls.begin(), ls.end(), [&](const Level& l) {
           return std::abs(l.value - ext.value) <= tol * std::abs(ext.value);
@@ -549,12 +550,15 @@ int study_accuracy(const StudyOptions& o) {
         if (std::isfinite(dp_needed)) {
           const auto cost = calibration::cost_at_spacing(
               ls[n - 1].dp, ls[n - 1].cpu_hours, ls[n - 2].dp, ls[n - 2].cpu_hours, dp_needed);
-          md << fmt::format("; at the observed order, dp ≈ {:.2g} m{}", dp_needed,
-                            std::isfinite(cost.value)
-                                ? fmt::format(", about {:.2g} CPU hours per run (the finest two "
-                                              "runs' cost grows as dp^−{:.2g})",
-                                              cost.value, cost.exponent)
-                                : "");
+          std::string cost_text;
+          if (std::isfinite(cost.value))
+            cost_text = cost_law_said ? fmt::format(", about {:.2g} CPU hours per run", cost.value)
+                                      : fmt::format(
+                                            ", about {:.2g} CPU hours per run (the finest "
+                                            "two runs' cost grows as dp^−{:.2g})",
+                                            cost.value, cost.exponent);
+          cost_law_said = cost_law_said || std::isfinite(cost.value);
+          md << fmt::format("; at the observed order, dp ≈ {:.2g} m{}", dp_needed, cost_text);
         }
         md << ".";
       }
