@@ -1,11 +1,15 @@
 // The shipped SPH calibrations are what their shipped plans make: each device file's provenance
-// holds the plan it was made from, word for word, and names every run of that plan; its table
+// holds the plan it was made from (the shipped plan's TOML but for the output's name) and names
+// every run of that plan; its table
 // has a row per forced/fixed period of the plan. (Regenerating them takes the plan's SPH runs:
 // minutes in 2D, hours in 3D, so CI checks the link instead; the 2D one is also remade end to end
 // by EndToEnd2D.)
 #include <gtest/gtest.h>
 
+#include <toml++/toml.h>
+
 #include <cmath>
+#include <filesystem>
 #include <set>
 #include <string>
 
@@ -22,10 +26,19 @@ void check_shipped(const std::string& plan_name, const std::string& device_name)
   const wec::calibration::CalibrationPlan plan =
       wec::calibration::read_calibration_plan(dir + plan_name);
   ASSERT_TRUE(device.provenance.count("calibration_plan"));
-  EXPECT_EQ(device.provenance.at("calibration_plan"),
-            wec::calibration::clitest::read(dir + plan_name))
+  // the plan it ran is the shipped one: the same TOML (comments aside) but for the output's
+  // name, since a device file may be renamed after it was made (the dp = 0.2 m 3D file was
+  // cases/wavestar_1to10.sph.toml); the shipped plan's output key names the file as shipped
+  auto without_output = [](toml::table t) {
+    if (auto* c = t["calibration"].as_table()) c->erase("output");
+    return t;
+  };
+  const toml::table ran = toml::parse(device.provenance.at("calibration_plan"));
+  const toml::table shipped = toml::parse_file(dir + plan_name);
+  EXPECT_TRUE(without_output(ran) == without_output(shipped))
       << device_name << " was not made from the shipped " << plan_name
       << ": rerun `wec calibrate cases/" << plan_name << "`";
+  EXPECT_EQ(std::filesystem::path(plan.output).filename().string(), device_name);
   const std::string& runs = device.provenance.at("runs");
   std::set<double> periods;
   for (const auto& run : plan.runs) {
@@ -48,5 +61,5 @@ TEST(ShippedCalibrations, TwoDCoarseFileComesFromItsPlan) {
 }
 
 TEST(ShippedCalibrations, OneToTenThreeDFileComesFromItsPlan) {
-  check_shipped("wavestar_1to10.plan.toml", "wavestar_1to10.sph.toml");
+  check_shipped("wavestar_1to10.plan.toml", "wavestar_1to10_dp02.sph.toml");
 }

@@ -1,5 +1,5 @@
 // Validation (ctest -L validation): the shipped 3D SPH calibration of the 1:10 device
-// (cases/wavestar_1to10.sph.toml, `wec calibrate cases/wavestar_1to10.plan.toml`) predicts the
+// (cases/wavestar_1to10_dp02.sph.toml, `wec calibrate cases/wavestar_1to10.plan.toml`) predicts the
 // mean PTO power of 3D SPH at its own optimum within 10% (issue 5's target for the shipped
 // calibration), in the calibration's tank (cases/wavestar_pto_relax_3d.toml, dp = 0.2 m), at two
 // of the seed study's points: the seed's wave H = 0.25 m, T = 2.8 s, and T = 2.3 s near the
@@ -29,7 +29,7 @@ namespace {
 
 void check_point(double T, double end_time) {
   const std::string src = WECSPH_SOURCE_DIR;
-  const std::string device = src + "/cases/wavestar_1to10.sph.toml";
+  const std::string device = src + "/cases/wavestar_1to10_dp02.sph.toml";
   ASSERT_TRUE(std::filesystem::exists(device))
       << device << " is missing: make it with `wec calibrate cases/wavestar_1to10.plan.toml`";
   const char* keep = std::getenv("WECSPH_SPOTCHECK_3D_DIR");
