@@ -3,8 +3,11 @@
 
 Usage: /usr/bin/python3 tools/seed_study.py [--device FILE] [--wec build/tools/wec]
            [--table pc|pt|scale|all] [--out docs/RESULTS_tables.md]
+       /usr/bin/python3 tools/seed_study.py --table summary --device A --device B ... [--out F]
 Every table comes from `wec sweep` runs made by this script (their command lines are printed in
-the output above each table). Waves past Miche's breaking limit H/L > 0.142 tanh(kh) are run with
+the output above each table); `--table summary` puts the study's headline numbers of each device
+file side by side with the paper's (one column per --device, from the same sweeps and a `wec
+optimise` at the seed's design wave). Waves past Miche's breaking limit H/L > 0.142 tanh(kh) are run with
 --allow-breaking but FLAGGED and left out of the peaks and fits; so are periods outside the device
 file's ω table (`wec sweep` gives no result there).
 """
@@ -49,12 +52,13 @@ def table_pc(wec, device, tmp):
         s.append(f"| {float(r['C']):.4g} | {float(r['P']):.2f}{mark} | {float(r['cwr_deep']):.3f} |")
     s += ["", f"Peak of the sweep at C = {float(best['C']):.3g} N·s/m, P = {float(best['P']):.1f} W "
           "(paper: peak near C = 2.0e4 N·s/m)."]
-    return "\n".join(s)
+    return "\n".join(s), {"C_peak": float(best["C"]), "P_peak": float(best["P"])}
 
 
 def table_pt(wec, device, tmp, depth):
     Ts = [1.0, 1.5, 2.0, 2.4, 2.8, 3.2, 3.6, 4.0, 5.0, 6.0]
     s = ["### P and CWR against T (D = 1 m)", ""]
+    peaks = {}
     for H in (0.25, 2.0):
         s += [f"H = {H} m:", "", "| T (s) | " + " | ".join(
             f"P, C = {c:g}e4 (W) | CWR" for c in (1, 2, 6)) + " |",
@@ -83,11 +87,12 @@ def table_pt(wec, device, tmp, depth):
                   if not breaking(H, Ts[i], depth) and math.isfinite(float(r["P"]))]
             if ok:
                 T_pk, P_pk = max(ok, key=lambda x: x[1])
+                peaks[(H, c)] = (T_pk, P_pk, [t for t, _ in ok])
                 s.append(f"- H = {H}, C = {c}e4: power peak at T = {T_pk:g} s ({P_pk:.4g} W)")
         s.append("")
     s.append("Paper: for C = 2e4 N·s/m the power peak is at T = 2.8 s; the peak period grows with C; "
              "P(H = 2.0)/P(H = 0.25) about 24 at the same T and C (linear theory: 64).")
-    return "\n".join(s)
+    return "\n".join(s), peaks
 
 
 def table_scale(wec, device, tmp, depth):
@@ -135,7 +140,7 @@ def table_scale(wec, device, tmp, depth):
 
     if len(opt) < 2:
         s += ["", f"No power-law fit: valid optima at {len(opt)} scale(s) only."]
-        return "\n".join(s)
+        return "\n".join(s), {"scales": [o[0] for o in opt]}
     aP, bP = fit([o[3] for o in opt])
     aT, bT = fit([o[1] for o in opt])
     aC, bC = fit([o[2] for o in opt])
@@ -145,26 +150,99 @@ def table_scale(wec, device, tmp, depth):
           f"| P_o | {aP:.3g} D^{bP:.2f} | 1.58e3 D^2.4 |",
           f"| T_o | {aT:.3g} D^{bT:.2f} | 2.51 D^0.7 |",
           f"| C_o | {aC:.3g} D^{bC:.2f} | 1.58e4 D^3.3 |"]
+    return "\n".join(s), {"scales": [o[0] for o in opt], "P_o": (aP, bP), "T_o": (aT, bT),
+                           "C_o": (aC, bC)}
+
+
+def optimum(wec, device, tmp):
+    """`wec optimise` at the seed's design wave (H 0.25 m, T 2.8 s): C_opt and P_opt."""
+    out = tempfile.mkdtemp(dir=tmp)
+    args = ["--wave", "regular", "--H", "0.25", "--T", "2.8"]
+    subprocess.run([wec, "optimise", device, "--out", out] + args, check=True,
+                   stdout=subprocess.DEVNULL)
+    with open(os.path.join(out, "optimum.json")) as f:
+        text = f.read()
+
+    def number(key):
+        at = text.index(f'"{key}": ') + len(key) + 4
+        end = min(i for i in (text.find(",", at), text.find("}", at)) if i >= 0)
+        return float(text[at:end])
+    return " ".join(["wec", "optimise", device] + args), number("C_opt"), number("P_opt")
+
+
+def table_summary(wec, devices, tmp, depth):
+    """The study's headline numbers for each device file beside the paper's."""
+    cols, cmds = [], []
+    for d in devices:
+        cmd, C_opt, P_opt = optimum(wec, d, tmp)
+        cmds.append(cmd)
+        pc = table_pc(wec, d, tmp)[1]
+        pt = table_pt(wec, d, tmp, depth)[1]
+        sc = table_scale(wec, d, tmp, depth)[1]
+        cols.append((C_opt, P_opt, pc, pt, sc))
+
+    def fit_cell(sc, key):
+        if key not in sc:
+            return f"no fit (valid optima at D = {', '.join(map(str, sc['scales'])) or 'none'})"
+        a, b = sc[key]
+        only = "" if sc["scales"] == [1, 5, 10] else f" (D = {', '.join(map(str, sc['scales']))} only)"
+        return f"{a:.3g} D^{b:.2f}{only}"
+
+    def peak_cell(pt):
+        if (0.25, 2) not in pt:
+            return "no valid period"
+        T, P, valid = pt[(0.25, 2)]
+        edge = " (at the table's edge)" if T in (valid[0], valid[-1]) else ""
+        return f"{T:g} s ({P:.4g} W){edge}"
+    rows = [
+        ("C_opt at D = 1 m, H = 0.25 m, T = 2.8 s (`wec optimise`)",
+         [f"{c[0]:.4g} N·s/m ({c[1]:.3g} W)" for c in cols], "2.0e4 N·s/m"),
+        ("C of peak P on the sweep grid (17 C, 2e3-8e4 N·s/m)",
+         [f"{c[2]['C_peak']:.3g} N·s/m ({c[2]['P_peak']:.3g} W)" for c in cols], "2.0e4 N·s/m"),
+        ("power peak period at C = 2e4 N·s/m, H = 0.25 m", [peak_cell(c[3]) for c in cols],
+         "2.8 s"),
+        ("P_o scaling (H = 2 m)", [fit_cell(c[4], "P_o") for c in cols], "D^2.4"),
+        ("T_o scaling", [fit_cell(c[4], "T_o") for c in cols], "D^0.7"),
+        ("C_o scaling", [fit_cell(c[4], "C_o") for c in cols], "D^3.3"),
+    ]
+    s = ["| quantity | " + " | ".join(f"`{os.path.basename(d)}`" for d in devices) +
+         " | paper (3D SPH) |", "|---|" + "---|" * (len(devices) + 1)]
+    for name, cells, paper in rows:
+        s.append(f"| {name} | " + " | ".join(cells) + f" | {paper} |")
+    s += ["", "Commands: " + "; ".join(f"`{c}`" for c in cmds) +
+          "; the sweeps of `--table all` for each file."]
     return "\n".join(s)
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--device", default="cases/wavestar_1to10.linear-theory.toml")
+    ap.add_argument("--device", action="append",
+                    help="device file (default cases/wavestar_1to10.linear-theory.toml); "
+                    "repeat it for --table summary")
     ap.add_argument("--wec", default="build/tools/wec")
-    ap.add_argument("--table", default="all", choices=["pc", "pt", "scale", "all"])
+    ap.add_argument("--table", default="all", choices=["pc", "pt", "scale", "all", "summary"])
     ap.add_argument("--depth", type=float, default=3.0, help="water depth of the device file, m")
     ap.add_argument("--out", help="write the markdown here (default: stdout)")
     a = ap.parse_args(argv)
+    devices = a.device or ["cases/wavestar_1to10.linear-theory.toml"]
+    if a.table != "summary" and len(devices) > 1:
+        ap.error("several --device need --table summary")
     with tempfile.TemporaryDirectory() as tmp:
-        parts = [f"Device file: `{a.device}`. Regenerate: "
-                 f"`/usr/bin/python3 tools/seed_study.py --device {a.device} --table {a.table}`", ""]
-        if a.table in ("pc", "all"):
-            parts.append(table_pc(a.wec, a.device, tmp))
-        if a.table in ("pt", "all"):
-            parts.append(table_pt(a.wec, a.device, tmp, a.depth))
-        if a.table in ("scale", "all"):
-            parts.append(table_scale(a.wec, a.device, tmp, a.depth))
+        if a.table == "summary":
+            flags = " ".join(f"--device {d}" for d in devices)
+            parts = [f"Regenerate: `/usr/bin/python3 tools/seed_study.py --table summary {flags}`",
+                     table_summary(a.wec, devices, tmp, a.depth)]
+        else:
+            device = devices[0]
+            parts = [f"Device file: `{device}`. Regenerate: "
+                     f"`/usr/bin/python3 tools/seed_study.py --device {device} --table {a.table}`",
+                     ""]
+            if a.table in ("pc", "all"):
+                parts.append(table_pc(a.wec, device, tmp)[0])
+            if a.table in ("pt", "all"):
+                parts.append(table_pt(a.wec, device, tmp, a.depth)[0])
+            if a.table in ("scale", "all"):
+                parts.append(table_scale(a.wec, device, tmp, a.depth)[0])
     text = "\n\n".join(parts) + "\n"
     if a.out:
         with open(a.out, "w") as f:

@@ -1,7 +1,9 @@
 // `wec optimise` end to end on a synthetic device file: exit codes, printed result, JSON + CSV.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -157,6 +159,38 @@ TEST_F(CliRom, ListOptionsAreGivenOnce) {
   r = wec("power-matrix " + dev + " --Hs 1,2 --Hs 3 --Tp 2.5", dir_);
   EXPECT_NE(r.rc, 0);
   EXPECT_NE(r.err.find("--Hs: At Most 1 required but received 2"), std::string::npos) << r.err;
+}
+
+// tools/seed_study.py --table summary (docs/RESULTS.md's summary): one column per device file
+// beside the paper's, each C_opt the one `wec optimise` finds for that file in the seed's wave.
+TEST_F(CliRom, SeedStudySummaryPutsDevicesBesideThePaper) {
+  const std::string lin =
+      std::string(WECSPH_SOURCE_DIR) + "/cases/wavestar_1to10.linear-theory.toml";
+  const std::string dev = (dir_ / "device.toml").string();
+  const std::string cmd =
+      "/usr/bin/python3 " + std::string(WECSPH_SOURCE_DIR) + "/tools/seed_study.py --wec " +
+      WECSPH_WEC_EXE + " --table summary --device " + lin + " --device " + dev + " --out " +
+      (dir_ / "summary.md").string() + " >" + (dir_ / "seed.log").string() + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(dir_ / "seed.log");
+  const std::string md = slurp(dir_ / "summary.md");
+  EXPECT_NE(md.find("| quantity | `wavestar_1to10.linear-theory.toml` | `device.toml` | paper"),
+            std::string::npos)
+      << md;
+  for (const char* row : {"| C_opt at D = 1 m", "| C of peak P", "| power peak period",
+                          "| P_o scaling", "| T_o scaling", "| C_o scaling"})
+    EXPECT_NE(md.find(row), std::string::npos) << row << " missing from:\n" << md;
+  // the linear-theory file's C_opt cell is wec optimise's C_opt, to the 4 digits printed
+  const WecRun r = wec(
+      "optimise " + lin + " --wave regular --H 0.25 --T 2.8 --out " + (dir_ / "o").string(), dir_);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const std::string json = slurp(dir_ / "o" / "optimum.json");
+  const char* key = "\"C_opt\": ";
+  const double c_opt = std::stod(json.substr(json.find(key) + std::strlen(key)));
+  char cell[64];
+  std::snprintf(cell, sizeof cell, "| %.4g N·s/m (", c_opt);
+  const std::string row = md.substr(md.find("| C_opt at D = 1 m"));
+  EXPECT_NE(row.substr(0, row.find('\n')).find(std::string(cell).substr(1)), std::string::npos)
+      << cell << " in " << row.substr(0, row.find('\n'));
 }
 
 }  // namespace
