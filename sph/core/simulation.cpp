@@ -512,7 +512,11 @@ void Simulation::step_impl() {
   if (shifting) compute_shift<Dim>(dt);
   clock.lap(times_.effects);
   bool finite = true;
-#pragma omp parallel for schedule(static) if (n > kParallelMin) reduction(&& : finite)
+  const bool plane = Dim == 3 && settings_.symmetry_y.has_value();
+  const double y0 = plane ? *settings_.symmetry_y : 0.0;
+  long long crossed = 0;
+#pragma omp parallel for schedule(static) if (n > kParallelMin) reduction(&& : finite) \
+    reduction(+ : crossed)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     // DualSPHysics density update: rho^{n+1} = rho^n (2 - eps)/(2 + eps)
     const double eps = -density_rate_[i] * dt / p_.density[i];
@@ -524,6 +528,17 @@ void Simulation::step_impl() {
         p_.position[k] = position_n_[k] + half * (v + velocity_n_[k]);
         p_.velocity[k] = v;
         finite = finite && std::isfinite(p_.position[k]);
+      }
+      // A step that takes a fluid particle through the symmetry plane: in the whole symmetric
+      // domain its mirror twin crosses the other way at the same moment, so the half keeps the
+      // twin, the particle reflected (position and normal velocity). The images alone cannot
+      // stop it: a particle on the plane coincides with its image, where the kernel gradient
+      // and so their repulsion vanish; once below, its image and the water above push it on
+      // out of the domain (measured: laminar forced runs at dp 0.14 m lost 35 particles so).
+      if (plane && p_.position[i * Dim + 1] < y0) {
+        p_.position[i * Dim + 1] = 2.0 * y0 - p_.position[i * Dim + 1];
+        p_.velocity[i * Dim + 1] = -p_.velocity[i * Dim + 1];
+        ++crossed;
       }
       p_.density[i] = rho;
       finite = finite && std::isfinite(rho);
@@ -538,6 +553,7 @@ void Simulation::step_impl() {
   for (auto& e : effects_) e->after_update(Stage::corrector, time_, dt, p_);
   clock.lap(times_.effects);
 
+  plane_crossings_ += crossed;
   time_ += dt;
   last_dt_ = dt;
   ++step_;

@@ -108,6 +108,9 @@ class Simulation {
   const std::vector<Body>& bodies() const { return coupling_.bodies(); }
   // With a symmetry plane: the mirror images of the particles near it (empty otherwise).
   const MirrorHalo& mirror_halo() const { return halo_; }
+  // With a symmetry plane: how many times a step took a fluid particle through it and the
+  // particle was reflected back (since this object was made; step_impl says why).
+  long long plane_crossings() const { return plane_crossings_; }
   // Fluid load on a body at the last corrector (zero if the body neither moves nor needs it);
   // with a symmetry plane, the load on the whole symmetric body.
   const BodyLoad& body_load(std::size_t b) const { return coupling_.load(b); }
@@ -153,6 +156,7 @@ class Simulation {
   std::size_t fluid_count_ = 0;
   double time_ = 0.0, last_dt_ = 0.0;
   long long step_ = 0;
+  long long plane_crossings_ = 0;
   StepTimes times_;
 
   // Skin of the neighbour list: two particles can approach by 2 max|x - x_n| within a step

@@ -186,3 +186,52 @@ TEST(MirrorHalo, RefusesTwoDimensionsAndParticlesBelowThePlane) {
   Particles p = symmetric_block(true);  // half of it below the plane
   EXPECT_THROW(Simulation(settings(true), p, {}, {}), std::invalid_argument);
 }
+
+// A fluid particle driven at the plane (and, in the whole set, its mirror twin driven at it from
+// the other side): the pair meets on the plane, where the kernel gradient and so their repulsion
+// vanish, and passes. The half keeps the twin that is above the plane: its particle is reflected
+// back (position and normal velocity), and the half goes on as the whole set's upper half.
+// Without the reflection the particle left the half domain (its image pushed it on).
+TEST(MirrorHalo, AParticleDrivenThroughThePlaneIsReflectedAsItsTwinComesThrough) {
+  Particles half = symmetric_block(false), whole = symmetric_block(true);
+  const std::size_t n_half = half.size();
+  // the fluid particle of the row next to the plane nearest the block's middle
+  std::size_t k = n_half;
+  for (std::size_t i = 0; i < n_half; ++i)
+    if (half.kind[i] == static_cast<int>(ParticleKind::fluid) &&
+        std::abs(half.position[3 * i + 1] - (kPlane + 0.01)) < 1e-12 &&
+        std::abs(half.position[3 * i] - 0.25) < 0.011 &&
+        std::abs(half.position[3 * i + 2] - 0.09) < 0.011)
+      k = i;
+  ASSERT_LT(k, n_half);
+  auto drive = [&](Particles& p, std::size_t i, double sign) {
+    p.position[3 * i + 1] = kPlane + sign * 0.002;
+    p.velocity[3 * i + 1] = -sign * 3.0;
+  };
+  drive(half, k, 1.0);
+  drive(whole, k, 1.0);
+  drive(whole, k + n_half, -1.0);  // the twin (symmetric_block: the mirror of i is i + n/2)
+  Simulation h(settings(true), half, {}, {}), w(settings(false), whole, {}, {});
+  for (int s = 0; s < 12; ++s) {
+    h.step();
+    w.step();
+  }
+  EXPECT_GT(h.plane_crossings(), 0);
+  const auto hs = by_id(h), ws = by_id(w);
+  const auto id_k = static_cast<std::int64_t>(k), twin = id_k + static_cast<std::int64_t>(n_half);
+  ASSERT_LT(ws.at(id_k).x[1], kPlane) << "the driven particle did not reach the other side";
+  double dx = 0.0, dv = 0.0;
+  for (const auto& [id, s] : hs) {
+    EXPECT_GT(s.x[1], kPlane) << "particle " << id;
+    // the whole set's particle above the plane: the same id, or the twin of one that crossed
+    const State& t =
+        ws.at(id).x[1] > kPlane ? ws.at(id) : ws.at(id + static_cast<std::int64_t>(n_half));
+    for (int d = 0; d < 3; ++d) {
+      dx = std::max(dx, std::abs(s.x[d] - t.x[d]));
+      dv = std::max(dv, std::abs(s.v[d] - t.v[d]));
+    }
+  }
+  EXPECT_GT(ws.at(twin).x[1], kPlane);
+  EXPECT_LT(dx, 1e-12);
+  EXPECT_LT(dv, 1e-10);
+}
