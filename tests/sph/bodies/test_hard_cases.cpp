@@ -36,6 +36,15 @@ void replace(std::string& text, const std::string& from, const std::string& to) 
   text.replace(at, from.size(), to);
 }
 
+// The scene text with its artificial viscosity (Monaghan, alpha) replaced by laminar viscosity
+// (Lo & Shao 2002, nu = 1e-6 m^2/s, water's): the less dissipative setting issue 18 weighs for the
+// calibration must keep these cases stable too.
+std::string laminar(std::string text, const std::string& alpha) {
+  replace(text, "model = \"monaghan1992\"\nalpha = " + alpha,
+          "model = \"lo_shao2002\"\nnu = 1.0e-6");
+  return text;
+}
+
 // Checks of every step: finite fields, fluid inside the tank (walls sit dp/2 outside its faces;
 // the top is open), density within ±3% wherever `away(x, z)` says the fluid is away from impacts.
 struct Health {
@@ -63,11 +72,13 @@ struct Health {
     }
   }
 };
-}  // namespace
 
-TEST(HardCases, WedgeDroppedFromTenCentimetresStaysStable) {
+void wedge_dropped_from_ten_centimetres(bool laminar_viscosity) {
   st::SingleThread one;
-  auto d = wec::input::Dictionary::from_file(st::case_file("wedge_entry_hd010_2d.toml"));
+  const std::string file = st::case_file("wedge_entry_hd010_2d.toml");
+  std::string text = st::read_text(file);
+  if (laminar_viscosity) text = laminar(text, "0.02");
+  auto d = wec::input::Dictionary::from_string(text, file);
   d->set("domain.dp=0.01");
   d->set("time.end=0.1");
   Scene scene = build_scene(*d);
@@ -81,7 +92,7 @@ TEST(HardCases, WedgeDroppedFromTenCentimetresStaysStable) {
   ASSERT_EQ(health.failure, "");
   EXPECT_NEAR(s.time.back(), 0.1, 1e-3);
   const auto z = s.column("wedge.position"), v = s.column("wedge.velocity");
-  RecordProperty("max_density_deviation", std::to_string(health.worst_density));
+  ::testing::Test::RecordProperty("max_density_deviation", std::to_string(health.worst_density));
   std::printf(
       "wedge H_d = 0.10: %lld steps, keel travel %.4f m, v %.3f -> %.3f m/s, "
       "max |rho/rho0 - 1| away from the impact %.4f\n",
@@ -91,13 +102,25 @@ TEST(HardCases, WedgeDroppedFromTenCentimetresStaysStable) {
   EXPECT_GT(v.back(), v.front());          // and the water slowed it
 }
 
+}  // namespace
+
+TEST(HardCases, WedgeDroppedFromTenCentimetresStaysStable) {
+  wedge_dropped_from_ten_centimetres(false);
+}
+
+TEST(HardCases, WedgeDroppedFromTenCentimetresStaysStableWithLaminarViscosity) {
+  wedge_dropped_from_ten_centimetres(true);
+}
+
 namespace {
 
 constexpr double kExtremeWaveEnd = 9.5;  // s, the scenes' time.end
 
 // cases/wavestar_free_extreme_2d.toml in the CI tank described at the top of this file.
-std::shared_ptr<wec::input::Dictionary> extreme_wave_in_the_ci_tank(const std::string& extra) {
+std::shared_ptr<wec::input::Dictionary> extreme_wave_in_the_ci_tank(
+    const std::string& extra, bool laminar_viscosity = false) {
   std::string text = st::read_text(st::case_file("wavestar_free_extreme_2d.toml"));
+  if (laminar_viscosity) text = laminar(text, "0.01");
   replace(text, "lower = [-0.6, -3.0]", "lower = [1.9, -3.0]");  // tank
   replace(text, "upper = [16.0, 2.2]", "upper = [12.0, 2.2]");
   replace(text, "lower = [0.0, -3.0]", "lower = [2.5, -3.0]");  // fluid block
@@ -135,11 +158,9 @@ st::Series run_extreme_wave(wec::input::Dictionary& d, Health& health) {
   return s;
 }
 
-}  // namespace
-
-TEST(HardCases, FloatInTheExtremeWaveStaysStableAndIsUnloaded2D) {
+void float_in_the_extreme_wave(bool laminar_viscosity) {
   Health health;
-  const auto s = run_extreme_wave(*extreme_wave_in_the_ci_tank(""), health);
+  const auto s = run_extreme_wave(*extreme_wave_in_the_ci_tank("", laminar_viscosity), health);
   ASSERT_EQ(health.failure, "");
   const auto theta = s.column("float.theta"), m = s.column("float.moment_fluid");
   double th_min = 1e9, th_max = -1e9, m_min = 1e300;
@@ -155,6 +176,16 @@ TEST(HardCases, FloatInTheExtremeWaveStaysStableAndIsUnloaded2D) {
   EXPECT_LT(health.worst_density, 0.03);
   EXPECT_GT(th_max - th_min, 0.3);    // the extreme wave throws the float about
   EXPECT_LT(m_min, 0.25 * m_static);  // and unloads it (measured: 13% of the at-rest moment)
+}
+
+}  // namespace
+
+TEST(HardCases, FloatInTheExtremeWaveStaysStableAndIsUnloaded2D) {
+  float_in_the_extreme_wave(false);
+}
+
+TEST(HardCases, FloatInTheExtremeWaveStaysStableWithLaminarViscosity2D) {
+  float_in_the_extreme_wave(true);
 }
 
 // The float on an end stop 0.2 rad above its still-water angle (the lower stop of the hinge, as a
