@@ -125,3 +125,31 @@ TEST(ShippedPlans, ResolvedPlanIsTheHalfPlanAtATenthOfAMetre) {
     ASSERT_TRUE(s.simulation->settings().symmetry_y.has_value()) << r.name;
   }
 }
+
+// The laminar resolved plan (cases/wavestar_1to10_half_dp01_laminar.plan.toml) is the resolved
+// plan with laminar viscosity in every run: the same runs and analysis, its plan-wide edits the
+// resolved plan's plus the viscosity, and every scene loads with Lo & Shao's viscosity at 0.1 m.
+TEST(ShippedPlans, LaminarResolvedPlanIsTheResolvedPlanWithLaminarViscosity) {
+  TempDir dir("shipped_plan_dp01_laminar");
+  const CalibrationPlan alpha = read_in("wavestar_1to10_half_dp01.plan.toml", dir);
+  const CalibrationPlan lam = read_in("wavestar_1to10_half_dp01_laminar.plan.toml", dir);
+  EXPECT_EQ(lam.dp, alpha.dp);
+  EXPECT_EQ(lam.added_stiffness, alpha.added_stiffness);
+  EXPECT_EQ(lam.quadratic_damping, alpha.quadratic_damping);
+  EXPECT_EQ(lam.max_moment_residual, alpha.max_moment_residual);
+  std::vector<std::string> edits = alpha.scene_edits;
+  edits.push_back("effects.viscosity={model=\"lo_shao2002\", nu=1.0e-6}");
+  EXPECT_EQ(lam.scene_edits, edits);
+  ASSERT_EQ(lam.runs.size(), alpha.runs.size());
+  for (std::size_t i = 0; i < lam.runs.size(); ++i) {
+    const PlannedRun& r = lam.runs[i];
+    EXPECT_EQ(r.name, alpha.runs[i].name);
+    EXPECT_EQ(r.kind, alpha.runs[i].kind) << r.name;
+    EXPECT_EQ(r.scene, alpha.runs[i].scene) << r.name;
+    EXPECT_EQ(r.scene_edits, alpha.runs[i].scene_edits) << r.name;
+    EXPECT_EQ(r.settle, alpha.runs[i].settle) << r.name;
+    const auto s = wec::sph::load_scene(run_scene_file(lam, r));
+    EXPECT_EQ(s.simulation->settings().model.viscosity, wec::sph::Viscosity::lo_shao2002) << r.name;
+    EXPECT_NEAR(s.simulation->settings().dp, 0.1, 1e-12) << r.name;
+  }
+}
