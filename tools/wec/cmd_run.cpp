@@ -252,8 +252,7 @@ int run_scene(const RunOptions& opt) {
   writer->set_attribute("threads", static_cast<double>(threads));
   writer->set_attribute("particle_steps_per_second", rate);
   if (settings.symmetry_y)  // fluid particles a step took through the plane, reflected back
-    writer->set_attribute("symmetry_plane_crossings",
-                          static_cast<double>(sim.plane_crossings()));
+    writer->set_attribute("symmetry_plane_crossings", static_cast<double>(sim.plane_crossings()));
   // where this sitting's step time went (sph::StepTimes), for benchmarks and slow-run questions
   const sph::StepTimes& parts = sim.step_times();
   const std::pair<const char*, double> phases[] = {{"neighbours", parts.neighbours},
