@@ -37,8 +37,10 @@ DECAY_SECONDS = 6.0
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
     ap.add_argument('--wec', default=os.path.join(ROOT, 'build', 'tools', 'wec'))
-    ap.add_argument('--old-wec', help='a second build to compare with (whole tank only: an old '
-                                      'build may not know the symmetry plane)')
+    ap.add_argument('--old-wec', help='a second build to compare with (on --old-tanks)')
+    ap.add_argument('--old-tanks', default='whole',
+                    help='the tanks the old build runs (default whole: a build before the symmetry '
+                         'plane does not know half or zone)')
     ap.add_argument('--old-cases', default=os.path.join(ROOT, 'cases'),
                     help='the cases folder of the old build\'s commit (e.g. `git archive COMMIT '
                          'cases | tar -x -C DIR`, then DIR/cases): a build before cc34672 reads '
@@ -52,12 +54,13 @@ def main():
     args = ap.parse_args()
     tanks = args.tanks.split(',')
     threads = [int(t) for t in args.threads.split(',')]
+    old_tanks = args.old_tanks.split(',')
     builds = [('new', args.wec)] + ([('old', args.old_wec)] if args.old_wec else [])
     runs = {}
     for rep in range(args.repeats):
         for build, exe in builds:
             for tank in tanks:
-                if build == 'old' and tank != 'whole':
+                if build == 'old' and tank not in old_tanks:
                     continue
                 scene, dp, sets = os.path.join(ROOT, SCENES[tank]), args.dp, ()
                 if build == 'old':
@@ -102,9 +105,10 @@ def main():
             if ('new', peer, t) in by and ('new', 'zone', t) in by:
                 ratios['%s/zone wall, %d thread(s)' % (peer, t)] = (
                     by[('new', peer, t)]['wall_s'] / by[('new', 'zone', t)]['wall_s'])
-        if ('old', 'whole', t) in by:
-            ratios['old/new wall, whole, %d thread(s)' % t] = (
-                by[('old', 'whole', t)]['wall_s'] / by[('new', 'whole', t)]['wall_s'])
+        for tank in old_tanks:
+            if ('old', tank, t) in by and ('new', tank, t) in by:
+                ratios['old/new wall, %s, %d thread(s)' % (tank, t)] = (
+                    by[('old', tank, t)]['wall_s'] / by[('new', tank, t)]['wall_s'])
     if len(threads) == 2:
         for build, tank in {(b, k) for (b, k, _) in by}:
             one, two = by.get((build, tank, threads[0])), by.get((build, tank, threads[1]))
