@@ -275,12 +275,25 @@ std::vector<RunOutcome> obtain_runs_slurm(const std::vector<RunRequest>& request
     if (line != last_line) log << line << "\n" << std::flush;
     last_line = line;
     if (running + pending == 0) break;
-    if (!options.wait)
-      throw RunsQueued(fmt::format(
-          "{} of {} run(s) queued or running in Slurm job array(s) {} (squeue --me); run the "
-          "same command again to collect them and resubmit any that fail",
-          running + pending, tracked.size(), fmt::join(arrays, ", ")));
-    std::this_thread::sleep_for(std::chrono::duration<double>(options.poll_seconds));
+    const auto left_in_slurm = [&](int sig) {
+      return RunsQueued(
+          fmt::format(
+              "{}{} of {} run(s) queued or running in Slurm job array(s) {}{} (squeue "
+              "--me); run the same command again to collect them and resubmit any that "
+              "fail{}",
+              sig ? fmt::format("stopped waiting (signal {}): ", sig) : "", running + pending,
+              tracked.size(), fmt::join(arrays, ", "), sig ? ", which go on" : "",
+              sig ? fmt::format(", or `scancel {}` to stop them", fmt::join(arrays, " ")) : ""),
+          sig);
+    };
+    if (!options.wait) throw left_in_slurm(0);
+    // the poll interval in short slices, so that a stop signal is answered at once
+    const auto until =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(options.poll_seconds);
+    do {
+      if (const int sig = options.stop_signal ? options.stop_signal() : 0) throw left_in_slurm(sig);
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    } while (std::chrono::steady_clock::now() < until);
   }
 
   // ---- collect: every run read as a reused one; a task that did not finish it is named ----

@@ -10,6 +10,7 @@
 // whose task finished it, and resubmits one whose task failed, was cancelled or ran out of time
 // (no resubmission of a run still queued or running). The job scripts and Slurm's own output are
 // in <runs>/slurm/.
+#include <functional>
 #include <iosfwd>
 #include <stdexcept>
 #include <string>
@@ -26,12 +27,19 @@ struct SlurmOptions {
   bool wait = true;         // false: submit, report and throw RunsQueued
   double poll_seconds = 15.0;  // between squeue polls while waiting
   std::string job_name = "wec";
+  // Polled while waiting: a non-zero answer (the stop signal that came, e.g. SIGTERM) ends the
+  // wait. The tasks are Slurm's, not children of this process: they go on, and RunsQueued says
+  // which and how to cancel them. Empty: the wait ends only when the tasks do.
+  std::function<int()> stop_signal;
 };
 
-// Thrown by obtain_runs_slurm when it returns without waiting (SlurmOptions::wait false) while
-// runs are queued or running: its message says which and what to run later.
+// Thrown by obtain_runs_slurm when it returns without waiting (SlurmOptions::wait false), or
+// stops waiting at a stop signal (`signal`, else 0), while runs are queued or running: its
+// message says which, what to run later and how to cancel them.
 struct RunsQueued : std::runtime_error {
-  using std::runtime_error::runtime_error;
+  explicit RunsQueued(const std::string& what, int sig = 0)
+      : std::runtime_error(what), signal(sig) {}
+  int signal;
 };
 
 // The first of sbatch, squeue, scancel that is not on PATH; empty when all are.

@@ -1,12 +1,18 @@
 // The Slurm executor without a Slurm (quick suite): `--executor slurm` where sbatch is not on
 // PATH is one line and exit 2; the job array's task script, run by hand as Slurm would run task
 // 0, makes the same run.h5 as a local `wec run` and continues a run from its checkpoint; a plan
-// error stops the executor before it asks Slurm anything. Against a real Slurm:
+// error stops the executor before it asks Slurm anything; a stop signal ends the wait (not the
+// tasks, which are Slurm's) with what is left queued and how to cancel it. Against a real Slurm:
 // tests/validation/test_slurm_calibration.cpp.
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -16,6 +22,7 @@
 #include "calibration/slurm_executor.hpp"
 #include "tests/calibration/cli_helpers.hpp"
 #include "tests/sph/io/temp_dir.hpp"
+#include "tests/sph/wec_process.hpp"
 
 using namespace wec::calibration;
 using wec::calibration::clitest::read;
@@ -39,6 +46,31 @@ std::string tiny_scene(const TempDir& dir, const std::string& name) {
                                            {"domain.dp=0.03", "time.end=0.06"}));
   return file;
 }
+
+// A Slurm that accepts every job array as job 4242 and keeps its tasks queued for ever: task 0
+// running, the rest pending. sbatch's command lines go to DIR/sbatch.log, scancel's to
+// DIR/scancel.log.
+void write_fake_slurm(const TempDir& dir) {
+  const auto script = [&](const std::string& name, const std::string& body) {
+    const std::string file = dir.file(name);
+    std::ofstream(file) << "#!/bin/sh\n" << body;
+    std::filesystem::permissions(file, std::filesystem::perms::owner_all);
+  };
+  script("sbatch", "echo \"$@\" >> " + dir.file("sbatch.log") + "\necho 4242\n");
+  script("squeue", "echo '4242_0 RUNNING'\necho '4242_1 PENDING'\n");
+  script("scancel", "echo \"$@\" >> " + dir.file("scancel.log") + "\n");
+}
+
+// `dir` first on PATH for the scope of a test, PATH restored after it.
+struct PathFor {
+  explicit PathFor(const std::string& dir) {
+    const char* old = std::getenv("PATH");
+    saved = old ? old : "";
+    setenv("PATH", (dir + ":" + saved).c_str(), 1);
+  }
+  ~PathFor() { setenv("PATH", saved.c_str(), 1); }
+  std::string saved;
+};
 
 int run_shell(const std::string& cmd) {
   const int rc = std::system(cmd.c_str());
@@ -170,4 +202,83 @@ TEST(SlurmExecutor, AMismatchedRunStopsItBeforeAnySubmission) {
   setenv("PATH", saved.c_str(), 1);
   EXPECT_NE(message.find("sbatch failed"), std::string::npos) << message;
   EXPECT_FALSE(std::filesystem::exists(dir.file("runs/b/slurm_task")));  // nothing recorded
+}
+
+// A stop signal while the executor waits: it stops waiting at once (not after the poll
+// interval), cancels nothing (the tasks are Slurm's; the same command collects them later) and
+// says so, naming the job array and its scancel. The library alone, the signal as a callback.
+TEST(SlurmExecutor, AStopSignalEndsTheWaitAndLeavesTheTasksInSlurm) {
+  TempDir dir("slurm_stop");
+  write_fake_slurm(dir);
+  PathFor path(dir.str());
+  SlurmOptions o;
+  o.wec = WECSPH_WEC_EXE;
+  o.poll_seconds = 3600.0;  // an answer within the test's time is one within a slice
+  int polls = 0;
+  o.stop_signal = [&] { return ++polls >= 3 ? SIGTERM : 0; };
+  const std::vector<RunRequest> requests{{"'a'", tiny_scene(dir, "a"), dir.file("runs/a")},
+                                         {"'b'", tiny_scene(dir, "b"), dir.file("runs/b")}};
+  std::ostringstream log;
+  int signal = -1;
+  std::string message;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    obtain_runs_slurm(requests, 0.0, false, o, "any", log);
+  } catch (const RunsQueued& e) {
+    signal = e.signal;
+    message = e.what();
+  }
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(60));
+  EXPECT_EQ(signal, SIGTERM) << message;
+  EXPECT_NE(message.find("stopped waiting (signal 15)"), std::string::npos) << message;
+  EXPECT_NE(message.find("2 of 2 run(s) queued or running in Slurm job array(s) 4242"),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find("`scancel 4242`"), std::string::npos) << message;
+  EXPECT_NE(log.str().find("slurm: 0 done, 1 running, 1 pending, 0 failed of 2"), std::string::npos)
+      << log.str();
+  EXPECT_FALSE(std::filesystem::exists(dir.file("scancel.log")));
+  EXPECT_EQ(read(dir.file("runs/a/slurm_task")), "4242_0\n");  // a later command finds them
+  // without the callback, --no-wait's message has no signal
+  o.stop_signal = nullptr;
+  o.wait = false;
+  try {
+    obtain_runs_slurm(requests, 0.0, false, o, "any", log);
+  } catch (const RunsQueued& e) {
+    EXPECT_EQ(e.signal, 0);
+    EXPECT_EQ(std::string(e.what()).find("stopped waiting"), std::string::npos) << e.what();
+  }
+}
+
+// The same through `wec calibrate --executor slurm`: `kill PID` while it waits ends it with
+// 128 + SIGTERM and the message, at once; before, it died silently (no handler) and said nothing
+// of the tasks it left queued.
+TEST(SlurmExecutor, WecCalibrateStoppedWhileWaitingSaysWhatItLeftQueued) {
+  TempDir dir("slurm_stop_cli");
+  write_fake_slurm(dir);
+  const std::string log = dir.file("calibrate.txt");
+  pid_t pid = 0;
+  {
+    PathFor path(dir.str());
+    pid = wec::sph::scenetest::start_process(
+        {WECSPH_WEC_EXE, "calibrate", WECSPH_SOURCE_DIR "/cases/wavestar_2d_coarse.plan.toml",
+         "--set", "calibration.runs=" + dir.file("runs"), "--set",
+         "calibration.output=" + dir.file("device.sph.toml"), "--executor", "slurm", "--poll",
+         "3600"},
+        log);
+  }
+  ASSERT_GT(pid, 0);
+  for (int i = 0; i < 6000 && read(log).find("slurm: 0 done") == std::string::npos; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_NE(read(log).find("slurm: 0 done"), std::string::npos) << read(log);
+  ASSERT_EQ(::kill(pid, SIGTERM), 0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status) << "\n" << read(log);
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM) << read(log);
+  const std::string said = read(log);
+  EXPECT_NE(said.find("wec calibrate: stopped waiting (signal 15)"), std::string::npos) << said;
+  EXPECT_NE(said.find("`scancel 4242`"), std::string::npos) << said;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("scancel.log")));
+  EXPECT_FALSE(std::filesystem::exists(dir.file("device.sph.toml")));
 }

@@ -114,7 +114,8 @@ void register_calibration_commands(CLI::App& app) {
     try {
       rc = calibrate(*opts);
     } catch (const calibration::RunsQueued& e) {
-      std::cout << "wec calibrate: " << e.what() << "\n";
+      (e.signal ? std::cerr : std::cout) << "wec calibrate: " << e.what() << "\n";
+      if (e.signal) throw CLI::RuntimeError(128 + e.signal);  // stopped waiting, as `wec run`
     } catch (const RunsStopped& e) {  // the runs checkpointed; exit as `wec run` does
       std::cerr << "wec calibrate: " << e.what() << "\n";
       throw CLI::RuntimeError(128 + e.signal);

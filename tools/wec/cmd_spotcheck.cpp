@@ -607,7 +607,8 @@ void register_spotcheck_commands(CLI::App& app) {
     try {
       spotcheck(*o);
     } catch (const calibration::RunsQueued& e) {
-      std::cout << "wec spotcheck: " << e.what() << "\n";
+      (e.signal ? std::cerr : std::cout) << "wec spotcheck: " << e.what() << "\n";
+      if (e.signal) throw CLI::RuntimeError(128 + e.signal);  // stopped waiting, as `wec run`
     } catch (const RunsStopped& e) {  // the runs checkpointed; exit as `wec run` does
       std::cerr << "wec spotcheck: " << e.what() << "\n";
       throw CLI::RuntimeError(128 + e.signal);

@@ -13,6 +13,7 @@
 
 #include "calibration/run_store.hpp"
 #include "calibration/slurm_executor.hpp"
+#include "tools/wec/child_stop.hpp"
 #include "tools/wec/sph_launcher.hpp"
 
 namespace wec::cli {
@@ -89,8 +90,10 @@ inline calibration::BatchRunner batch_runner(const ExecutorOptions& o, bool no_r
   s.wait = !o.no_wait;
   s.poll_seconds = o.poll;
   s.job_name = "wec-" + command;
+  s.stop_signal = [] { return stop_signal_received(); };
   return [s, description](const std::vector<calibration::RunRequest>& requests, double dp,
                           bool same_commit, const std::string& version, std::ostream& log) {
+    pass_stop_signals_to_children();  // a stop ends the wait (RunsQueued), the tasks go on
     return calibration::obtain_runs_slurm(requests, dp, same_commit, s, version, log,
                                           description.get());
   };
