@@ -3,8 +3,10 @@
 // out again, against the uniform dp 0.05 m tank: the wave heights at gauges inside (x = 3, 4 m)
 // and after (x = 5 m) the zone within 2% of the uniform fine run's, and the reflection the
 // interface adds at the up-wave pair (x = 0.53, 2 m) below 3%, over the period after the wave
-// reflected by the zone's start is back there and before the damping zone's reflection is. Two
-// threads; about 8 min here.
+// reflected by the zone's start is back there and before the damping zone's reflection is. The
+// uniform dp 0.1 m tank is run too and printed: the wave made and carried in coarse water alone
+// (measured: within 1% of the fine run's heights at every gauge, so a gap through the zone is the
+// zone's, not the coarse paddle's). Two threads; about 9 min here.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -66,15 +68,17 @@ TEST(VariableResolutionWaves, RegularWaveCrossesAFineZone2D) {
                 scene.simulation->particles().size());
     return st::run(scene, end, 0.01);
   };
-  const auto fine = run("0.05", false), zoned = run("0.1", true);
+  const auto fine = run("0.05", false), zoned = run("0.1", true), coarse = run("0.1", false);
   omp_set_num_threads(before);
   const double cg = wec::waves::RegularWave{0.25, T, 3.0}.group_velocity();
   // heights once the ramp's wave has passed the last gauge (x = 5 m) and one period more
   const double t_heights = T + 5.0 / cg + T;
   for (const std::string g : {"eta_3", "eta_4", "eta_5"}) {
-    const double hf = mean_height(fine, g, t_heights), hz = mean_height(zoned, g, t_heights);
-    std::printf("%s: H %.4f m uniform fine, %.4f m through the zone (%+.2f%%)\n", g.c_str(), hf, hz,
-                100 * (hz / hf - 1));
+    const double hf = mean_height(fine, g, t_heights), hz = mean_height(zoned, g, t_heights),
+                 hc = mean_height(coarse, g, t_heights);
+    std::printf("%s: H %.4f m uniform fine, %.4f m through the zone (%+.2f%%), %.4f m uniform "
+                "coarse (%+.2f%%)\n",
+                g.c_str(), hf, hz, 100 * (hz / hf - 1), hc, 100 * (hc / hf - 1));
     EXPECT_NEAR(hz / hf, 1.0, 0.02) << g;
   }
   // the interface's reflection is back at x = 2 m at T + (2 x 2.5 - 2)/c_g; the damping zone's
