@@ -76,9 +76,10 @@ TEST(VariableResolutionWaves, RegularWaveCrossesAFineZone2D) {
   for (const std::string g : {"eta_3", "eta_4", "eta_5"}) {
     const double hf = mean_height(fine, g, t_heights), hz = mean_height(zoned, g, t_heights),
                  hc = mean_height(coarse, g, t_heights);
-    std::printf("%s: H %.4f m uniform fine, %.4f m through the zone (%+.2f%%), %.4f m uniform "
-                "coarse (%+.2f%%)\n",
-                g.c_str(), hf, hz, 100 * (hz / hf - 1), hc, 100 * (hc / hf - 1));
+    std::printf(
+        "%s: H %.4f m uniform fine, %.4f m through the zone (%+.2f%%), %.4f m uniform "
+        "coarse (%+.2f%%)\n",
+        g.c_str(), hf, hz, 100 * (hz / hf - 1), hc, 100 * (hc / hf - 1));
     EXPECT_NEAR(hz / hf, 1.0, 0.02) << g;
   }
   // the interface's reflection is back at x = 2 m at T + (2 x 2.5 - 2)/c_g; the damping zone's
