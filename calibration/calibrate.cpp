@@ -250,8 +250,27 @@ CalibrationResult calibrate(const CalibrationPlan& plan, const std::vector<Obtai
                                     o.planned->name, to_string(o.planned->kind), o.planned->scene,
                                     o.record.dp, o.record.dim, o.record.version,
                                     o.reused ? "reused" : "run for this calibration"));
+  // what each run cost (wall of all its sittings: a resumed run's summary holds the whole); apart
+  // from `runs` because a remade run costs differently but must give the same file otherwise
+  std::vector<std::string> cost_lines;
+  double cpu_hours = 0.0;
+  for (const auto& o : runs) {
+    const RunRecord& r = o.record;
+    if (!std::isfinite(r.wall_seconds) || !std::isfinite(r.threads)) {
+      cost_lines.push_back(fmt::format("{}: no summary (killed)", o.planned->name));
+      continue;
+    }
+    cpu_hours += r.wall_seconds * r.threads / 3600.0;
+    cost_lines.push_back(
+        fmt::format("{}: {} particles, {:g} s simulated, {:.0f} s wall on {:g} "
+                    "thread(s)",
+                    o.planned->name, r.initial_particles, r.end_time, r.wall_seconds, r.threads));
+  }
   auto& p = res.provenance;
   p["runs"] = join(run_lines, "; ");
+  p["run_costs"] =
+      fmt::format("{}; {:.2f} CPU hours in all (wall × threads, of machines as they were)",
+                  join(cost_lines, "; "), cpu_hours);
   p["calibration_code_version"] = code_version;
   p["generated_by"] = fmt::format("wec calibrate {}", plan.file);
   std::vector<std::string> decay_lines;

@@ -63,12 +63,12 @@ std::string calibrate(const std::string& plan, const TempDir& dir, const std::st
          " --set calibration.output=" + dir.file(tag + ".sph.toml") + " --threads 1 --accept-poor";
 }
 
-// The file's lines less the provenance's executor line.
+// The file's lines less the provenance's executor and run-cost lines (wall times differ).
 std::vector<std::string> without_executor(const std::string& file) {
   std::vector<std::string> out;
   std::istringstream in(read(file));
   for (std::string l; std::getline(in, l);)
-    if (l.rfind("executor = ", 0) != 0) out.push_back(l);
+    if (l.rfind("executor = ", 0) != 0 && l.rfind("run_costs = ", 0) != 0) out.push_back(l);
   return out;
 }
 
