@@ -64,7 +64,7 @@ ctest --test-dir build -R "^($tests)\$" --output-on-failure -j "$jobs" | tee cte
 grep -q "100% tests passed, 0 tests failed out of 4" ctest.log
 echo "== the main job's optimisation (tools/run_main.sh without the package install and full build)"
 mkdir -p out/main
-build/tools/wec optimise cases/wavestar_1to10_dp02.sph.toml --wave regular --H 0.25 --T 2.8 --out out/main
+build/tools/wec optimise cases/wavestar_1to10.sph.toml --wave regular --H 0.25 --T 2.8 --out out/main
 /usr/bin/python3 tools/plot_power_curve.py out/main --output out/main/power_curve.png
 test -s out/main/power_curve.png
 echo "== standalone clone: configured, built, 4 tests passed, main job ran"

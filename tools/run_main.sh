@@ -4,9 +4,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/setup.sh
-# the shipped 3D SPH calibration (docs/CALIBRATION.md); WECSPH_DEVICE=cases/wavestar_1to10.linear-theory.toml
+# the shipped resolved 3D SPH calibration (dp 0.1 m, docs/CALIBRATION.md); WECSPH_DEVICE=cases/wavestar_1to10_dp02.sph.toml
+# gives the dp 0.2 m one, WECSPH_DEVICE=cases/wavestar_1to10.linear-theory.toml
 # gives the linear-theory estimate instead
-device=${WECSPH_DEVICE:-cases/wavestar_1to10_dp02.sph.toml}
+device=${WECSPH_DEVICE:-cases/wavestar_1to10.sph.toml}
 mkdir -p out/main
 echo "== optimising PTO damping of ${device} (regular wave H = 0.25 m, T = 2.8 s)"
 build/tools/wec optimise "${device}" --wave regular --H 0.25 --T 2.8 --out out/main

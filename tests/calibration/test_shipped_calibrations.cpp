@@ -63,3 +63,16 @@ TEST(ShippedCalibrations, TwoDCoarseFileComesFromItsPlan) {
 TEST(ShippedCalibrations, OneToTenThreeDFileComesFromItsPlan) {
   check_shipped("wavestar_1to10.plan.toml", "wavestar_1to10_dp02.sph.toml");
 }
+
+// The resolved device (dp 0.1 m in the half tank, issue 18): the main job's.
+TEST(ShippedCalibrations, ResolvedThreeDFileComesFromItsPlan) {
+  check_shipped("wavestar_1to10_half_dp01.plan.toml", "wavestar_1to10.sph.toml");
+  // with each run's cost (issue 18: the wall time of each run, over all its sittings)
+  const wec::rom::Device device =
+      wec::rom::read_device_file(std::string(WECSPH_SOURCE_DIR) + "/cases/wavestar_1to10.sph.toml");
+  ASSERT_TRUE(device.provenance.count("run_costs"));
+  const std::string& costs = device.provenance.at("run_costs");
+  for (const std::string run : {"forced_T1.9_a10", "forced_T2.8_a10", "empty_T1.9", "empty_T2.8",
+                                "fixed_T1.9", "fixed_T2.8"})
+    EXPECT_NE(costs.find(run + ": 18"), std::string::npos) << costs;  // 182-190 k particles each
+}
