@@ -15,7 +15,10 @@
 #    is 2.9% below the 15.6-24 s one, and 15.6-21.2 s is within 0.3% of it (docs/RESULTS.md).
 #    Three runs of ~1.75 h at 2 threads here.
 # DEVICE overrides the device file (default cases/wavestar_1to10.sph.toml), WEC the executable
-# (default build/tools/wec), THREADS the threads per run (default 2).
+# (default build/tools/wec), THREADS the threads per run (default 2). LAMINAR=1 checks the laminar
+# device (default cases/wavestar_1to10_laminar.sph.toml) in laminar SPH: every run, the empty tank
+# included, gets the laminar plan's viscosity (cases/wavestar_1to10_half_dp01_laminar.plan.toml);
+# its empty tank is that plan's empty_T2.8, copied to RUNS/empty_T2.8.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ $# -lt 1 ]; then
@@ -24,7 +27,13 @@ if [ $# -lt 1 ]; then
 fi
 runs=$1
 shift
-device=${DEVICE:-cases/wavestar_1to10.sph.toml}
+viscosity=()
+if [ "${LAMINAR:-0}" = 1 ]; then
+  viscosity=(--set 'effects.viscosity={model="lo_shao2002", nu=1.0e-6}')
+  device=${DEVICE:-cases/wavestar_1to10_laminar.sph.toml}
+else
+  device=${DEVICE:-cases/wavestar_1to10.sph.toml}
+fi
 wec=${WEC:-build/tools/wec}
 threads=${THREADS:-2}
 end=21.2
@@ -47,11 +56,11 @@ elif [ -f "$empty/checkpoint.h5" ]; then
   "$wec" run cases/wave_tank_relax_3d.toml --resume "$empty" --end-time "$end" --threads "$threads"
 else
   echo "empty tank: making $empty to t = $end s"
-  "$wec" run cases/wave_tank_relax_3d.toml --set domain.dp=0.1 "${half[@]}" \
+  "$wec" run cases/wave_tank_relax_3d.toml --set domain.dp=0.1 "${viscosity[@]}" "${half[@]}" \
     --set effects.wave_relaxation_zone.H=0.25 --set effects.wave_relaxation_zone.T=2.8 \
     --set time.end=15.2 --end-time "$end" --out "$empty" --threads "$threads"
 fi
 
 exec "$wec" spotcheck "$device" --scene cases/wavestar_pto_relax_3d.toml "${half[@]}" \
-  --set domain.dp=0.1 --H 0.25 --T 2.8 --end-time "$end" --periods 2 --incident "$empty" \
+  --set domain.dp=0.1 "${viscosity[@]}" --H 0.25 --T 2.8 --end-time "$end" --periods 2 --incident "$empty" \
   --gauge eta_x5 --jobs 1 --threads "$threads" --runs "$runs" --out "$runs/out" "$@"
