@@ -205,6 +205,12 @@ std::vector<RunOutcome> obtain_runs_slurm(const std::vector<RunRequest>& request
   }
 
   // ---- one job array of the runs to make ----
+  // (not after a stop: e.g. a signal while `wec study` fitted an earlier batch)
+  if (const int sig = options.stop_signal ? options.stop_signal() : 0; sig && !to_submit.empty())
+    throw RunsQueued(fmt::format("stopped (signal {}) before submitting {} run(s); run the same "
+                                 "command again to submit them",
+                                 sig, to_submit.size()),
+                     sig);
   const std::string slurm_dir =
       (fs::path(requests.front().directory).parent_path() / "slurm").string();
   std::vector<std::string> arrays;

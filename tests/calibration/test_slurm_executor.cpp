@@ -239,6 +239,22 @@ TEST(SlurmExecutor, AStopSignalEndsTheWaitAndLeavesTheTasksInSlurm) {
       << log.str();
   EXPECT_FALSE(std::filesystem::exists(dir.file("scancel.log")));
   EXPECT_EQ(read(dir.file("runs/a/slurm_task")), "4242_0\n");  // a later command finds them
+  // a stop that came before the batch submits nothing
+  {
+    TempDir other("slurm_stop_first");
+    o.stop_signal = [] { return SIGINT; };
+    const std::vector<RunRequest> more{{"'c'", tiny_scene(other, "c"), other.file("runs/c")}};
+    try {
+      obtain_runs_slurm(more, 0.0, false, o, "any", log);
+      ADD_FAILURE() << "no RunsQueued";
+    } catch (const RunsQueued& e) {
+      EXPECT_EQ(e.signal, SIGINT);
+      EXPECT_NE(std::string(e.what()).find("before submitting 1 run(s)"), std::string::npos)
+          << e.what();
+    }
+    EXPECT_FALSE(std::filesystem::exists(other.file("runs/c/slurm_task")));
+    EXPECT_EQ(lines_of(read(dir.file("sbatch.log"))).size(), 1u);  // the first array only
+  }
   // without the callback, --no-wait's message has no signal
   o.stop_signal = nullptr;
   o.wait = false;
