@@ -215,3 +215,24 @@ TEST(WecStudyAccuracy, PlanStudyCalibratesAtEachDpAndOptimises) {
     EXPECT_GT(rows["plan: ROM P_opt"][dp][0], 0.0);
   }
 }
+
+// A spacing given twice is refused before any work (exit 2, one line naming the option): the
+// observed order of a study with two equal spacings divides by zero.
+TEST(WecStudyAccuracy, RepeatedSpacingsAreRefused) {
+  TempDir dir("cmd_study_repeated");
+  const std::string base = "study accuracy --device " WECSPH_SOURCE_DIR
+                           "/cases/wavestar_2d.linear-theory.toml --no-run --out " +
+                           dir.file("out");
+  for (const auto& [args, option] : std::vector<std::pair<std::string, std::string>>{
+           {" --dp 0.2,0.2,0.1", "--dp"},
+           {" --dp 0.3,0.2,0.1 --no-decay --no-wave --plan " WECSPH_SOURCE_DIR
+            "/cases/wavestar_2d_coarse.plan.toml --plan-dp 0.1,0.1,0.1",
+            "--plan-dp"}}) {
+    SCOPED_TRACE(args);
+    const std::string log = dir.file("log.txt");
+    EXPECT_EQ(run_wec(base + args, log), 2) << read(log);
+    EXPECT_NE(read(log).find(option + ": a spacing is given twice"), std::string::npos)
+        << read(log);
+    EXPECT_FALSE(std::filesystem::exists(dir.file("out/ACCURACY.md")));
+  }
+}

@@ -270,13 +270,23 @@ std::string command_line(const StudyOptions& o) {
   return c;
 }
 
+// A resolution study's spacings: three or more different ones (a repeated one would make the
+// observed order and the extrapolation divide by zero).
+void check_spacings(const std::string& option, const std::vector<double>& dps) {
+  std::vector<double> d = dps;
+  std::sort(d.begin(), d.end());
+  if (std::adjacent_find(d.begin(), d.end()) != d.end())
+    throw input::InputError(option +
+                            ": a spacing is given twice; a resolution study needs "
+                            "three or more different spacings");
+  if (d.size() < 3)
+    throw input::InputError(option + ": a resolution study needs three or more spacings");
+}
+
 int study_accuracy(const StudyOptions& o) {
-  if (o.dps.size() < 3 && !o.skip_sph)
-    throw input::InputError("--dp: a resolution study needs three or more spacings");
-  if (!o.forced_scene.empty() && !o.forced_dps.empty() && o.forced_dps.size() < 3)
-    throw input::InputError("--forced-dp: a resolution study needs three or more spacings");
-  if (!o.plan.empty() && !o.plan_dps.empty() && o.plan_dps.size() < 3)
-    throw input::InputError("--plan-dp: a resolution study needs three or more spacings");
+  if (!o.skip_sph) check_spacings("--dp", o.dps);
+  if (!o.forced_scene.empty() && !o.forced_dps.empty()) check_spacings("--forced-dp", o.forced_dps);
+  if (!o.plan.empty() && !o.plan_dps.empty()) check_spacings("--plan-dp", o.plan_dps);
   std::vector<double> dps = o.dps;
   std::sort(dps.begin(), dps.end(), std::greater<>());  // coarse to fine
   const std::string runs = o.runs.empty() ? (fs::path(o.out) / "runs").string() : o.runs;
