@@ -79,4 +79,20 @@ TEST(WecCalibrate, PreviewFitsTheFinishedRunsAndWritesNothing) {
   EXPECT_NE(text.find("nothing written"), std::string::npos) << text;
   EXPECT_FALSE(std::filesystem::exists(dir.file("out/device.sph.toml")));
   EXPECT_FALSE(std::filesystem::exists(dir.file("runs/fixed_T150")));  // nothing was run
+
+  // a plan fitting ΔK from its forced runs with those of one period in only: fitted without ΔK
+  // (said so) instead of not at all
+  for (const std::string period : {"150", "190", "250", "350"})
+    for (const auto& e : std::filesystem::directory_iterator(dir.file("runs")))
+      if (e.path().filename().string().rfind("forced_T" + period, 0) == 0)
+        std::filesystem::remove_all(e.path());
+  const std::string forced = " --set 'calibration.added_stiffness=\"forced\"'";
+  ASSERT_EQ(run_wec("calibrate " + dir.file("plan.toml") + forced + " --preview", log), 0)
+      << read(log);
+  const std::string one_period = read(log);
+  EXPECT_NE(one_period.find("two or more distinct frequencies"), std::string::npos) << one_period;
+  EXPECT_NE(one_period.find("fitted with added stiffness 0 until they are in"), std::string::npos)
+      << one_period;
+  EXPECT_NE(one_period.find("forced_T120_a"), std::string::npos) << one_period;  // its fits
+  EXPECT_FALSE(std::filesystem::exists(dir.file("out/device.sph.toml")));
 }

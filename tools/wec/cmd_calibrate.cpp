@@ -44,8 +44,19 @@ int preview(const CalibrateOptions& o, const calibration::CalibrationPlan& plan,
   std::cout << fmt::format("preview: {} of {} runs finished\n", runs.size(), plan.runs.size());
   for (const auto& m : missing) std::cout << "  not yet: " << m << "\n";
   if (runs.empty()) return 1;
-  const auto result =
-      calibration::calibrate(plan, runs, calibration::body_model_of(device), version);
+  const auto body = calibration::body_model_of(device);
+  calibration::CalibrationResult result;
+  try {
+    result = calibration::calibrate(plan, runs, body, version);
+  } catch (const calibration::CalibrationError& e) {
+    // ΔK needs forced runs at two periods: until they are in, fit without it rather than nothing
+    if (plan.added_stiffness != calibration::AddedStiffnessSource::forced) throw;
+    std::cout << fmt::format("preview: {}; fitted with added stiffness 0 until they are in\n",
+                             e.what());
+    calibration::CalibrationPlan without = plan;
+    without.added_stiffness = calibration::AddedStiffnessSource::none;
+    result = calibration::calibrate(without, runs, body, version);
+  }
   std::cout << calibration::calibration_summary(result);
   std::cout << fmt::format("preview of {}: nothing written{}\n", o.plan,
                            missing.empty() ? " (every run is there: run without --preview)" : "");
