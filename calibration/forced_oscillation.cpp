@@ -176,7 +176,7 @@ StiffnessSplit split_added_stiffness(std::span<const ForcedOscillationResult> fi
     }
   }
   if (!(sxx > 1e-12 * scale))
-    throw CalibrationError(
+    throw AddedStiffnessUnderdetermined(
         "added stiffness from forced runs: needs forced runs at two or more distinct frequencies "
         "at one amplitude");
   const double slope = sxy / sxx;  // = −ΔK

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "calibration/calibration_error.hpp"
 #include "calibration/fourier_projection.hpp"
 
 namespace wec::calibration {
@@ -81,11 +82,17 @@ double pooled_quadratic_damping(std::span<const ForcedOscillationResult> fits);
 // amplitude group g (amplitudes within 5%), one constant A_g; least squares over every fit
 // (I_app units). Identifiable only because ΔK/ω² varies over the band and A_g is assumed not
 // to: `residual` (RMS misfit / |A|) says how well that holds. The corrected I_a(ω) =
-// I_app + ΔK/ω². Throws unless some amplitude has two or more distinct frequencies.
+// I_app + ΔK/ω². Throws AddedStiffnessUnderdetermined unless some amplitude has two or more
+// distinct frequencies.
 struct StiffnessSplit {
   double added_stiffness = 0.0;  // ΔK, N·m/rad
   double added_inertia = 0.0;    // A, the mean of A_g, kg·m² (the table keeps I_app + ΔK/ω²)
   double residual = 0.0;         // RMS(I_app − A_g + ΔK/ω²) / |A|
+};
+// Too few forced periods to split ΔK from I_a: a plan still being made (`wec calibrate
+// --preview`) can fit without ΔK until they are in.
+struct AddedStiffnessUnderdetermined : CalibrationError {
+  using CalibrationError::CalibrationError;
 };
 StiffnessSplit split_added_stiffness(std::span<const ForcedOscillationResult> fits);
 

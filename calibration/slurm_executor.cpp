@@ -204,9 +204,10 @@ std::vector<RunOutcome> obtain_runs_slurm(const std::vector<RunRequest>& request
     }
   }
 
+  const auto stop_signal = [&] { return options.stop_signal ? options.stop_signal() : 0; };
   // ---- one job array of the runs to make ----
   // (not after a stop: e.g. a signal while `wec study` fitted an earlier batch)
-  if (const int sig = options.stop_signal ? options.stop_signal() : 0; sig && !to_submit.empty())
+  if (const int sig = stop_signal(); sig && !to_submit.empty())
     throw RunsQueued(fmt::format("stopped (signal {}) before submitting {} run(s); run the same "
                                  "command again to submit them",
                                  sig, to_submit.size()),
@@ -297,7 +298,7 @@ std::vector<RunOutcome> obtain_runs_slurm(const std::vector<RunRequest>& request
     const auto until =
         std::chrono::steady_clock::now() + std::chrono::duration<double>(options.poll_seconds);
     do {
-      if (const int sig = options.stop_signal ? options.stop_signal() : 0) throw left_in_slurm(sig);
+      if (const int sig = stop_signal()) throw left_in_slurm(sig);
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     } while (std::chrono::steady_clock::now() < until);
   }

@@ -87,7 +87,7 @@ TEST(Calibrate, SyntheticPlanRecoversTheTableAndWritesProvenance) {
   const std::string runs_line = out["provenance"]["runs"].value_or(std::string());
   for (const auto& r : plan.runs) EXPECT_NE(runs_line.find(r.name), std::string::npos) << r.name;
   EXPECT_NE(runs_line.find("dp 0.02 m"), std::string::npos);
-  // every run's cost too (synthetic records have no run summary)
+  // every run's cost too (synthetic records carry no thread count: each reads "no summary")
   const std::string costs = out["provenance"]["run_costs"].value_or(std::string());
   for (const auto& r : plan.runs) EXPECT_NE(costs.find(r.name + ": "), std::string::npos) << costs;
   EXPECT_NE(costs.find("CPU hours in all"), std::string::npos) << costs;

@@ -48,9 +48,8 @@ int preview(const CalibrateOptions& o, const calibration::CalibrationPlan& plan,
   calibration::CalibrationResult result;
   try {
     result = calibration::calibrate(plan, runs, body, version);
-  } catch (const calibration::CalibrationError& e) {
+  } catch (const calibration::AddedStiffnessUnderdetermined& e) {
     // ΔK needs forced runs at two periods: until they are in, fit without it rather than nothing
-    if (plan.added_stiffness != calibration::AddedStiffnessSource::forced) throw;
     std::cout << fmt::format("preview: {}; fitted with added stiffness 0 until they are in\n",
                              e.what());
     calibration::CalibrationPlan without = plan;
@@ -125,8 +124,7 @@ void register_calibration_commands(CLI::App& app) {
     try {
       rc = calibrate(*opts);
     } catch (const calibration::RunsQueued& e) {
-      (e.signal ? std::cerr : std::cout) << "wec calibrate: " << e.what() << "\n";
-      if (e.signal) throw CLI::RuntimeError(128 + e.signal);  // stopped waiting, as `wec run`
+      end_with_runs_queued("calibrate", e);
     } catch (const RunsStopped& e) {  // the runs checkpointed; exit as `wec run` does
       std::cerr << "wec calibrate: " << e.what() << "\n";
       throw CLI::RuntimeError(128 + e.signal);

@@ -607,8 +607,7 @@ void register_spotcheck_commands(CLI::App& app) {
     try {
       spotcheck(*o);
     } catch (const calibration::RunsQueued& e) {
-      (e.signal ? std::cerr : std::cout) << "wec spotcheck: " << e.what() << "\n";
-      if (e.signal) throw CLI::RuntimeError(128 + e.signal);  // stopped waiting, as `wec run`
+      end_with_runs_queued("spotcheck", e);
     } catch (const RunsStopped& e) {  // the runs checkpointed; exit as `wec run` does
       std::cerr << "wec spotcheck: " << e.what() << "\n";
       throw CLI::RuntimeError(128 + e.signal);

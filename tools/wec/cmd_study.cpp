@@ -803,8 +803,7 @@ void register_study_commands(CLI::App& app) {
     try {
       study_accuracy(*o);
     } catch (const calibration::RunsQueued& e) {
-      (e.signal ? std::cerr : std::cout) << "wec study accuracy: " << e.what() << "\n";
-      if (e.signal) throw CLI::RuntimeError(128 + e.signal);  // stopped waiting, as `wec run`
+      end_with_runs_queued("study accuracy", e);
     } catch (const RunsStopped& e) {  // the runs checkpointed; exit as `wec run` does
       std::cerr << "wec study accuracy: " << e.what() << "\n";
       throw CLI::RuntimeError(128 + e.signal);

@@ -62,6 +62,13 @@ inline void check_executor(const ExecutorOptions& o, const std::string& command)
                     missing));
 }
 
+// How a batch command ends when runs are left in Slurm: --no-wait's report on stdout (exit 0),
+// a stop's on stderr with 128 + the signal, as `wec run`.
+inline void end_with_runs_queued(const std::string& command, const calibration::RunsQueued& e) {
+  (e.signal ? std::cerr : std::cout) << "wec " << command << ": " << e.what() << "\n";
+  if (e.signal) throw CLI::RuntimeError(128 + e.signal);
+}
+
 // The runner of the command's SPH batch. `no_run`: existing runs only (a missing one is an
 // error), whatever the executor. `threads`: per run (0: wec run's default; with Slurm 1, or the
 // --cpus-per-task of --sbatch). `description` (kept alive by the caller) gets the provenance's
